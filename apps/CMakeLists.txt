@@ -1,0 +1,11 @@
+# The csf command. CLI11 is slow to compile: only main.cpp includes it; each subcommand is a
+# plain function in its own file.
+add_executable(csf
+  src/main.cpp
+  src/plugins_command.cpp
+  src/config_command.cpp)
+target_link_libraries(csf PRIVATE csf::kernel CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+set_target_properties(csf PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS csf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,26 @@
+#pragma once
+// The subcommands of `csf`, as plain functions (CLI11 stays in main.cpp). Each returns the
+// process exit status: 0 ok, 1 the input has errors, 2 usage or I/O error.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace csf::app {
+
+enum class OutputFormat { text, json };
+
+struct PluginsOptions {
+  std::vector<std::filesystem::path> paths;  // --path, searched before CSF_PLUGIN_PATH
+  bool defaults = true;                      // also the build tree and the installed directory
+  OutputFormat format = OutputFormat::text;
+};
+int plugins_command(const PluginsOptions& options);
+
+struct ConfigCheckOptions {
+  std::filesystem::path file;
+  std::vector<std::filesystem::path> plugin_paths;  // --plugins, in addition to the file's
+  OutputFormat format = OutputFormat::text;
+};
+int config_check_command(const ConfigCheckOptions& options);
+
+}  // namespace csf::app

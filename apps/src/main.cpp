@@ -1,0 +1,79 @@
+// csf: the command-line entry point. Parses arguments and hands over to one subcommand.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "csf/log.hpp"
+#include "csf/plugin_loader.hpp"
+#include "csf/version.hpp"
+
+namespace {
+
+csf::app::OutputFormat to_format(const std::string& name) {
+  return name == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"csf — a framework for teams of autonomous soccer robots (CS Freiburg design)", "csf"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  std::string log_level = "warn";
+  app.add_flag("--version", show_version, "Print version, kernel ABI and compiler tag, and exit");
+  app.add_option("--log-level", log_level, "Log level: trace, debug, info, warn, error, critical, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+
+  csf::app::PluginsOptions plugins;
+  std::string plugins_format = "text";
+  auto* plugins_cmd = app.add_subcommand(
+      "plugins", "List every component of every plugin found, and every plugin that was refused");
+  plugins_cmd->add_option("--path", plugins.paths,
+                          "Plugin directory or file to search first (repeatable); then "
+                          "CSF_PLUGIN_PATH, the build tree and the installed plugins");
+  plugins_cmd->add_flag("!--no-default-path", plugins.defaults,
+                        "Do not search the build tree's and the installed plugin directories");
+  plugins_cmd->add_option("--format", plugins_format, "Output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+
+  auto* config_cmd = app.add_subcommand("config", "Work with TOML configuration files");
+  config_cmd->require_subcommand(1);
+  csf::app::ConfigCheckOptions check;
+  std::string check_format = "text";
+  auto* check_cmd = config_cmd->add_subcommand(
+      "check", "Check a configuration: syntax, keys, plugins, components, parameters, schedules");
+  check_cmd->add_option("FILE", check.file, "The configuration file")->required();
+  check_cmd->add_option("--plugins", check.plugin_paths,
+                        "Extra plugin directory or file (repeatable), searched before the file's "
+                        "[plugins] path");
+  check_cmd->add_option("--format", check_format, "Output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 uses exit code 0 for --help; everything else is a usage error (2).
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  csf::log::set_level(csf::log::parse_level(log_level));
+  if (show_version) {
+    fmt::print("csf {}\nkernel ABI {}\ncompiler tag {}\n", CSF_VERSION, csf::kernel_abi_version(),
+               csf::kernel_compiler_tag());
+    return 0;
+  }
+  if (plugins_cmd->parsed()) {
+    plugins.format = to_format(plugins_format);
+    return csf::app::plugins_command(plugins);
+  }
+  if (check_cmd->parsed()) {
+    check.format = to_format(check_format);
+    return csf::app::config_check_command(check);
+  }
+  fmt::print("{}", app.help());
+  return 2;
+}

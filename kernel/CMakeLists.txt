@@ -1,0 +1,45 @@
+# The kernel: a shared library, so that every plugin and the executable share one
+# representation registry, one logger and one set of kernel symbols.
+add_library(csf_kernel SHARED
+  src/error.cpp
+  src/representation.cpp
+  src/parameters.cpp
+  src/component.cpp
+  src/blackboard.cpp
+  src/shared_library.cpp
+  src/plugin_loader.cpp
+  src/plugin_search_path.cpp
+  src/registry.cpp
+  src/schedule.cpp
+  src/player.cpp
+  src/clock.cpp
+  src/cycle_runner.cpp
+  src/log.cpp
+  src/config.cpp
+  src/transport.cpp
+  src/in_process_bus.cpp
+  src/suggest.cpp
+)
+add_library(csf::kernel ALIAS csf_kernel)
+target_include_directories(csf_kernel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(csf_kernel PUBLIC cxx_std_20)
+target_link_libraries(csf_kernel
+  PUBLIC Eigen3::Eigen spdlog::spdlog
+  PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS} csf_warnings)
+set_target_properties(csf_kernel PROPERTIES
+  OUTPUT_NAME csf_kernel
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME kernel)
+
+# Paths the loader searches by default: the build tree's plugins (only while that tree exists)
+# and the installed plugin directory relative to the installed library.
+configure_file(src/build_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/build_paths.hpp @ONLY)
+configure_file(include/csf/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/csf/version.hpp @ONLY)
+target_include_directories(csf_kernel PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
+add_subdirectory(testing)

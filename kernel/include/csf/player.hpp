@@ -1,0 +1,84 @@
+#pragma once
+// One player: its component instances, their schedule, its blackboard, and the skill stage.
+//
+// Non-skill components run every cycle in schedule order. Skills form one stage: the player
+// reads csf::model::SkillSelection (written by action selection or by the host) and runs the
+// selected skill only, calling stop()/start() when the selection changes. A component that
+// throws is reported with its name and message and skipped for the rest of the cycle; the next
+// cycle runs it again. A skill that throws is stopped and the representations skills provide
+// (the motion command) are reset to their defaults, so the robot stops rather than repeating a
+// stale command.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "csf/blackboard.hpp"
+#include "csf/export.hpp"
+#include "csf/registry.hpp"
+
+namespace csf {
+
+struct ComponentConfig {
+  std::string type;                     // registered component name
+  std::vector<RawParameter> parameters; // validated against the type's declaration
+};
+
+struct PlayerSetup {
+  std::string name;
+  std::vector<ComponentConfig> components;  // kinds other than skill
+  std::vector<ComponentConfig> skills;      // kind skill; selected by name
+  std::vector<std::string> inputs;          // representations the host writes (by name)
+};
+
+struct ComponentFailure {
+  std::string component;
+  std::string message;
+};
+
+struct CycleReport {
+  std::uint64_t cycle = 0;
+  TimePoint time{};
+  std::string skill;  // the skill that ran, empty if none
+  std::vector<ComponentFailure> failures;
+  bool ok() const { return failures.empty(); }
+};
+
+class CSF_API Player {
+ public:
+  /// Instantiates, configures and schedules. Throws csf::Error naming the player and the problem
+  /// (unknown component, bad parameters, a kind in the wrong list, missing/duplicate provider,
+  /// cycle, unknown input).
+  Player(const ComponentRegistry& registry, const PlayerSetup& setup);
+  ~Player();
+  Player(const Player&) = delete;
+  Player& operator=(const Player&) = delete;
+
+  CycleReport run_cycle(TimePoint now, Duration period);
+
+  const std::string& name() const { return name_; }
+  Blackboard& blackboard() { return blackboard_; }
+  const Blackboard& blackboard() const { return blackboard_; }
+  /// Component names in the order they run ("<skills>" marks the skill stage).
+  std::vector<std::string> schedule() const;
+  std::vector<std::string> skill_names() const;
+  const std::string& active_skill() const;
+  std::uint64_t cycles_run() const { return cycle_; }
+
+ private:
+  struct Unit;  // a scheduled component with its context
+  void run_skill_stage(CycleReport& report, TimePoint now, Duration period);
+  void reset_skill_outputs();
+
+  std::string name_;
+  // Declared before the blackboard: the blackboard's values are destroyed first, while the
+  // libraries holding their destructors are still loaded by the component instances.
+  std::vector<Unit> units_;
+  std::vector<Unit> skills_;
+  std::vector<std::size_t> order_;  // into units_; units_.size() stands for the skill stage
+  std::vector<RepresentationRef> skill_outputs_;
+  Blackboard blackboard_;
+  std::size_t active_skill_ = static_cast<std::size_t>(-1);
+  std::uint64_t cycle_ = 0;
+};
+
+}  // namespace csf

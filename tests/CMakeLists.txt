@@ -1,0 +1,45 @@
+include(GoogleTest)
+add_subdirectory(plugins)
+
+# The kernel's unit tests: one executable, to keep link time down.
+add_executable(kernel_tests
+  kernel/parameters_test.cpp
+  kernel/representation_test.cpp
+  kernel/loader_test.cpp
+  kernel/schedule_test.cpp
+  kernel/player_test.cpp
+  kernel/cycle_runner_test.cpp
+  kernel/config_test.cpp
+  kernel/harness_test.cpp
+  kernel/transport_test.cpp)
+target_link_libraries(kernel_tests PRIVATE csf::kernel csf::testing GTest::gtest_main GTest::gmock csf_warnings)
+target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(kernel_tests PRIVATE
+  CSF_TEST_PLUGIN_DIR="${CSF_TEST_PLUGIN_DIR}"
+  CSF_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(kernel_tests csf_test_plugins)
+gtest_discover_tests(kernel_tests DISCOVERY_MODE PRE_TEST)
+
+# The csf command, run as a user runs it.
+add_executable(cli_tests apps/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+target_compile_definitions(cli_tests PRIVATE
+  CSF_EXECUTABLE="$<TARGET_FILE:csf>"
+  CSF_TEST_PLUGIN_DIR="${CSF_TEST_PLUGIN_DIR}"
+  CSF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}")
+add_dependencies(cli_tests csf csf_test_plugins hello_skill)
+gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)
+
+# The installed package: install to a temporary prefix, then build and test examples/hello_skill
+# against it with find_package(csf), so the packaging cannot rot.
+add_test(NAME packaging.install_and_build_hello_skill
+  COMMAND ${CMAKE_COMMAND}
+    -DCSF_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCSF_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DSANITIZE=${CSF_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/install_and_build_example.cmake)
+set_tests_properties(packaging.install_and_build_hello_skill PROPERTIES TIMEOUT 600 LABELS packaging)
