@@ -4,12 +4,16 @@
 cmake_minimum_required(VERSION 3.25)
 project(hello_skill VERSION 0.1.0 LANGUAGES CXX)
 
-if(NOT TARGET csf::kernel)
+if(TARGET csf::kernel)
+  # Built inside the csf tree: an example, not part of the installed package.
+  set(hello_install NO_INSTALL)
+else()
   find_package(csf 0.1 REQUIRED)
   enable_testing()
+  set(hello_install "")
 endif()
 
-csf_add_plugin(NAME hello_skill SOURCES src/plugin.cpp src/go_to_pose.cpp)
+csf_add_plugin(NAME hello_skill SOURCES src/plugin.cpp src/go_to_pose.cpp ${hello_install})
 
 find_package(GTest)
 if(GTest_FOUND)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -36,6 +37,12 @@ class Parser {
   void problem(const toml::node& node, std::string message) {
     out_.problems.push_back({at(node), std::move(message)});
   }
+  void problem(const toml::key& key, std::string message) {
+    const auto& region = key.source();
+    out_.problems.push_back(
+        {{source_, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)},
+         std::move(message)});
+  }
 
   // Every key of `t` must be one of `known`; `where` prefixes the key in messages.
   void allow(const toml::table& t, const std::string& where, const std::vector<std::string>& known) {
@@ -44,7 +51,7 @@ class Parser {
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      problem(node, fmt::format("unknown key '{}{}'{}; known keys: {}", where, k,
+      problem(key, fmt::format("unknown key '{}{}'{}; known keys: {}", where, k,
                                 detail::did_you_mean(k, known), list));
     }
   }
@@ -185,7 +192,9 @@ class Parser {
 
   void players(const toml::table& t) {
     std::set<int> numbers;
+    int index = 0;
     for (const auto& [key, node] : t) {
+      ++index;
       const std::string name(key.str());
       const std::string where = "players." + name + ".";
       if (!node.is_table()) {
@@ -199,7 +208,7 @@ class Parser {
       player.where = at(p);
       player.team = static_cast<model::TeamId>(number_in(p, "team", where, 0, 255).value_or(0));
       player.number = static_cast<model::PlayerId>(
-          number_in(p, "number", where, 1, 255).value_or(static_cast<double>(t.size())));
+          number_in(p, "number", where, 1, 255).value_or(index));
       if (!numbers.insert(player.team * 256 + player.number).second) {
         problem(p.get("number") ? *p.get("number") : static_cast<const toml::node&>(p),
                 fmt::format("player '{}' has the same team and number as another player", name));
@@ -244,6 +253,11 @@ class Parser {
             }
             target->parameters.push_back(std::move(raw));
           }
+          // TOML tables iterate by key; report problems in the order they were written.
+          std::sort(target->parameters.begin(), target->parameters.end(),
+                    [](const RawParameter& a, const RawParameter& b) {
+                      return std::pair(a.where.line, a.where.column) < std::pair(b.where.line, b.where.column);
+                    });
         }
       }
       out_.config.players.push_back(std::move(player));

@@ -243,8 +243,10 @@ Parameters Parameters::validate_or_throw(const std::string& component,
   if (!problems.empty()) {
     std::string text;
     for (const auto& p : problems) {
+      if (!text.empty()) text += '\n';
       const std::string where = to_string(p.where);
-      text += (text.empty() ? "" : "\n") + (where.empty() ? "" : where + ": ") + p.message;
+      if (!where.empty()) text.append(where).append(": ");
+      text += p.message;
     }
     throw Error(problems.front().code, text);
   }

@@ -135,7 +135,6 @@ CycleReport Player::run_cycle(TimePoint now, Duration period) {
   CycleReport report;
   report.cycle = cycle_;
   report.time = now;
-  blackboard_.begin_cycle(cycle_);
   for (std::size_t i : order_) {
     if (i == units_.size()) {
       run_skill_stage(report, now, period);
@@ -146,6 +145,8 @@ CycleReport Player::run_cycle(TimePoint now, Duration period) {
     guarded(report, name_, u.spec().name(), [&] { u.instance.object->tick(*u.context); });
   }
   ++cycle_;
+  // What the host writes between cycles counts as written in the next one.
+  blackboard_.begin_cycle(cycle_);
   return report;
 }
 

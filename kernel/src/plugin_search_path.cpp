@@ -38,8 +38,9 @@ std::vector<std::filesystem::path> plugin_search_path(
     // The build tree's plugins, when this kernel was loaded from that build tree.
     const std::filesystem::path build_dir = CSF_BUILD_PLUGIN_DIR;
     const std::filesystem::path lib_dir = kernel_library_dir();
-    const auto build_root = build_dir.parent_path().lexically_normal().string();
-    const bool kernel_in_build_tree = lib_dir.lexically_normal().string().rfind(build_root, 0) == 0;
+    // Only the kernel library of the build tree itself searches there, not an installed copy.
+    const bool kernel_in_build_tree =
+        !lib_dir.empty() && std::filesystem::equivalent(lib_dir, CSF_BUILD_KERNEL_DIR, ec);
     if (kernel_in_build_tree && std::filesystem::is_directory(build_dir, ec)) {
       path.push_back(build_dir);
     }

@@ -20,7 +20,7 @@ std::string ComponentRegistry::add_type(ComponentType type) {
     const std::string self = type.plugin_file.empty() ? type.plugin_name : type.plugin_file.string();
     return fmt::format("{}: component '{}' is already provided by {}", self, name, origin);
   }
-  types_.emplace(name, std::make_unique<ComponentType>(std::move(type)));
+  types_.emplace(name, std::make_shared<const ComponentType>(std::move(type)));
   return {};
 }
 
@@ -87,7 +87,7 @@ ComponentInstance ComponentRegistry::instantiate(const std::string& name,
                                                  const std::vector<RawParameter>& raw) const {
   const ComponentType& type = get(name);
   ComponentInstance instance;
-  instance.type = &type;
+  instance.type = types_.at(name);
   instance.parameters = Parameters::validate_or_throw(name, type.spec.parameters(), raw);
   instance.object = ComponentPtr(type.factory->create(), ComponentDeleter{type.library});
   try {

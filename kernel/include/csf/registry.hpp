@@ -22,7 +22,7 @@ using ComponentPtr = std::unique_ptr<Component, ComponentDeleter>;
 
 /// A configured component instance.
 struct ComponentInstance {
-  const ComponentType* type = nullptr;
+  std::shared_ptr<const ComponentType> type;  // shared: an instance may outlive its registry
   ComponentPtr object;
   Parameters parameters;
 };
@@ -61,7 +61,7 @@ class CSF_API ComponentRegistry {
  private:
   std::string add_type(ComponentType type);  // returns an error message or ""
   std::vector<LoadedPlugin> plugins_;
-  std::map<std::string, std::unique_ptr<ComponentType>> types_;
+  std::map<std::string, std::shared_ptr<const ComponentType>> types_;
 };
 
 }  // namespace csf

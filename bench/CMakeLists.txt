@@ -1,0 +1,30 @@
+# Kernel micro-benchmarks (Google Benchmark). See README.md for how to run them and what each
+# one measures.
+
+# A tiny plugin of our own for the load-time benchmarks; never installed, never on the default
+# search path.
+csf_add_plugin(NAME bench_plugin SOURCES bench_plugin.cpp
+               OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugin NO_INSTALL)
+
+add_executable(kernel_bench
+  blackboard_bench.cpp
+  schedule_bench.cpp
+  player_cycle_bench.cpp
+  plugin_load_bench.cpp)
+target_link_libraries(kernel_bench PRIVATE csf::kernel benchmark::benchmark_main csf_warnings
+                                           ${CMAKE_DL_LIBS})
+target_compile_definitions(kernel_bench PRIVATE
+  "CSF_BENCH_PLUGIN_PATH=\"$<TARGET_FILE:bench_plugin>\"")
+add_dependencies(kernel_bench bench_plugin)
+set_target_properties(kernel_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
+# build/<preset>/bench/kernel_bench.json.
+add_custom_target(bench
+  COMMAND kernel_bench --benchmark_format=json
+                       --benchmark_out=${CMAKE_BINARY_DIR}/bench/kernel_bench.json
+  DEPENDS kernel_bench bench_plugin
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
+  USES_TERMINAL
+  VERBATIM)
