@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The newcomer's first command: install what is needed, build, and run the main job.
+# For now the main job lists every plugin the build made and checks the example configuration;
+# once matches exist (see the issues), it plays one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+scripts/setup.sh
+cmake --preset default
+cmake --build --preset default
+csf=build/default/bin/csf
+
+"$csf" --version
+echo
+"$csf" plugins
+echo
+"$csf" config check examples/config/hello.toml
