@@ -39,17 +39,20 @@ void run_cycles(benchmark::State& state, const std::string& prefix) {
   // Every component ran every cycle, without failure.
   const csf::CycleReport last = player.run_cycle(t, period);
   if (!last.ok()) state.SkipWithError(last.failures.front().message.c_str());
-  if (prefix == "Stage" &&
-      player.blackboard().get<bench::Stage<bench::kStages - 1>>().value !=
-          static_cast<long>(player.cycles_run()) + bench::kStages - 1) {
+  if (prefix == "Stage" && player.blackboard().get<bench::Stage<bench::kStages - 1>>().value !=
+                               static_cast<long>(player.cycles_run()) + bench::kStages - 1) {
     state.SkipWithError("the chain did not run in dependency order");
   }
 }
 
-void BM_PlayerCycle_Chain50(benchmark::State& state) { run_cycles(state, "Stage"); }
+void BM_PlayerCycle_Chain50(benchmark::State& state) {
+  run_cycles(state, "Stage");
+}
 BENCHMARK(BM_PlayerCycle_Chain50);
 
-void BM_PlayerCycle_Flat50(benchmark::State& state) { run_cycles(state, "Flat"); }
+void BM_PlayerCycle_Flat50(benchmark::State& state) {
+  run_cycles(state, "Flat");
+}
 BENCHMARK(BM_PlayerCycle_Flat50);
 
 // Player construction: instantiate + configure 50 components, schedule, create the blackboard.

@@ -28,7 +28,9 @@ std::vector<csf::ScheduleNode> flat_layer() {
   const auto ids = bench::ids_of<bench::Flat>(std::make_integer_sequence<int, bench::kStages>{});
   std::vector<csf::ScheduleNode> nodes;
   for (int n = bench::kStages - 1; n >= 0; --n) {
-    nodes.push_back({"Flat" + std::to_string(n), csf::ComponentKind::filter, {},
+    nodes.push_back({"Flat" + std::to_string(n),
+                     csf::ComponentKind::filter,
+                     {},
                      {ids[static_cast<std::size_t>(n)]}});
   }
   return nodes;
@@ -42,10 +44,14 @@ void run(benchmark::State& state, const std::vector<csf::ScheduleNode>& nodes) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(nodes.size()));
 }
 
-void BM_BuildSchedule_Chain50(benchmark::State& state) { run(state, reversed_chain()); }
+void BM_BuildSchedule_Chain50(benchmark::State& state) {
+  run(state, reversed_chain());
+}
 BENCHMARK(BM_BuildSchedule_Chain50);
 
-void BM_BuildSchedule_Flat50(benchmark::State& state) { run(state, flat_layer()); }
+void BM_BuildSchedule_Flat50(benchmark::State& state) {
+  run(state, flat_layer());
+}
 BENCHMARK(BM_BuildSchedule_Flat50);
 
 }  // namespace

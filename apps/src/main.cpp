@@ -1,6 +1,6 @@
 // csf: the command-line entry point. Parses arguments and hands over to one subcommand.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "csf/log.hpp"
@@ -16,12 +16,14 @@ csf::app::OutputFormat to_format(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"csf — a framework for teams of autonomous soccer robots (CS Freiburg design)", "csf"};
+  CLI::App app{"csf — a framework for teams of autonomous soccer robots (CS Freiburg design)",
+               "csf"};
   app.require_subcommand(0, 1);
   bool show_version = false;
   std::string log_level = "warn";
   app.add_flag("--version", show_version, "Print version, kernel ABI and compiler tag, and exit");
-  app.add_option("--log-level", log_level, "Log level: trace, debug, info, warn, error, critical, off")
+  app.add_option("--log-level", log_level,
+                 "Log level: trace, debug, info, warn, error, critical, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
 

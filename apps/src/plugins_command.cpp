@@ -22,12 +22,9 @@ nlohmann::json to_json(const ParameterValue& v) {
 }
 
 nlohmann::json parameter_json(const ParameterSpec& p) {
-  nlohmann::json j{{"name", p.name},
-                   {"type", to_string(p.type)},
-                   {"default", to_json(p.default_value)},
-                   {"unit", p.unit},
-                   {"description", p.description},
-                   {"allowed", p.allowed()}};
+  nlohmann::json j{
+      {"name", p.name}, {"type", to_string(p.type)},    {"default", to_json(p.default_value)},
+      {"unit", p.unit}, {"description", p.description}, {"allowed", p.allowed()}};
   j["min"] = p.min ? nlohmann::json(*p.min) : nlohmann::json(nullptr);
   j["max"] = p.max ? nlohmann::json(*p.max) : nlohmann::json(nullptr);
   if (p.type == ParameterType::enumeration) j["choices"] = p.choices;
@@ -98,7 +95,8 @@ int plugins_command(const PluginsOptions& options) {
       out["plugins"].push_back(pj);
     }
     for (const auto& e : errors) {
-      out["errors"].push_back({{"file", e.file.string()}, {"code", to_string(e.code)}, {"message", e.message}});
+      out["errors"].push_back(
+          {{"file", e.file.string()}, {"code", to_string(e.code)}, {"message", e.message}});
     }
     std::cout << out.dump(2) << "\n";
   } else {

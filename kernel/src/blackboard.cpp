@@ -21,7 +21,9 @@ Blackboard& Blackboard::operator=(Blackboard&& other) noexcept {
   return *this;
 }
 
-Blackboard::~Blackboard() { clear(); }
+Blackboard::~Blackboard() {
+  clear();
+}
 
 void Blackboard::clear() {
   for (auto& slot : slots_) {

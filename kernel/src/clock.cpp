@@ -9,7 +9,8 @@ Clock::~Clock() = default;
 WallClock::WallClock() : origin_(std::chrono::steady_clock::now()) {}
 
 TimePoint WallClock::now() const {
-  return TimePoint(std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now() - origin_));
+  return TimePoint(
+      std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now() - origin_));
 }
 
 void WallClock::sleep_until(TimePoint t) {

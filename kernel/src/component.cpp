@@ -6,11 +6,16 @@ namespace csf {
 
 const char* to_string(ComponentKind kind) {
   switch (kind) {
-    case ComponentKind::sensor: return "sensor";
-    case ComponentKind::filter: return "filter";
-    case ComponentKind::strategy: return "strategy";
-    case ComponentKind::other: return "other";
-    case ComponentKind::skill: return "skill";
+    case ComponentKind::sensor:
+      return "sensor";
+    case ComponentKind::filter:
+      return "filter";
+    case ComponentKind::strategy:
+      return "strategy";
+    case ComponentKind::other:
+      return "other";
+    case ComponentKind::skill:
+      return "skill";
   }
   return "?";
 }

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "csf/log.hpp"
 #include "suggest.hpp"
@@ -45,18 +45,20 @@ class Parser {
   }
 
   // Every key of `t` must be one of `known`; `where` prefixes the key in messages.
-  void allow(const toml::table& t, const std::string& where, const std::vector<std::string>& known) {
+  void allow(const toml::table& t, const std::string& where,
+             const std::vector<std::string>& known) {
     for (const auto& [key, node] : t) {
       const std::string k(key.str());
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
       problem(key, fmt::format("unknown key '{}{}'{}; known keys: {}", where, k,
-                                detail::did_you_mean(k, known), list));
+                               detail::did_you_mean(k, known), list));
     }
   }
 
-  const toml::table* table(const toml::table& parent, const char* key, const std::string& where = "") {
+  const toml::table* table(const toml::table& parent, const char* key,
+                           const std::string& where = "") {
     const toml::node* node = parent.get(key);
     if (node == nullptr) return nullptr;
     if (!node->is_table()) {
@@ -90,7 +92,8 @@ class Parser {
     return v;
   }
 
-  std::vector<std::string> strings(const toml::table& t, const char* key, const std::string& where) {
+  std::vector<std::string> strings(const toml::table& t, const char* key,
+                                   const std::string& where) {
     std::vector<std::string> result;
     const toml::node* node = t.get(key);
     if (node == nullptr) return result;
@@ -112,8 +115,8 @@ class Parser {
   void kernel(const toml::table& t) {
     allow(t, "kernel.", {"cycle_period_ms", "clock", "seed"});
     if (auto ms = number_in(t, "cycle_period_ms", "kernel.", 1, 10000)) {
-      out_.config.cycle_period = std::chrono::duration_cast<Duration>(
-          std::chrono::duration<double, std::milli>(*ms));
+      out_.config.cycle_period =
+          std::chrono::duration_cast<Duration>(std::chrono::duration<double, std::milli>(*ms));
     }
     if (auto clock = value<std::string>(t, "clock", "kernel.", "a string")) {
       if (*clock == "simulated" || *clock == "wall") {
@@ -125,8 +128,10 @@ class Parser {
       }
     }
     if (auto seed = value<std::int64_t>(t, "seed", "kernel.", "an integer")) {
-      if (*seed < 0) problem(*t.get("seed"), "'kernel.seed' must not be negative");
-      else out_.config.seed = static_cast<std::uint64_t>(*seed);
+      if (*seed < 0)
+        problem(*t.get("seed"), "'kernel.seed' must not be negative");
+      else
+        out_.config.seed = static_cast<std::uint64_t>(*seed);
     }
   }
 
@@ -179,7 +184,8 @@ class Parser {
       const auto from = number_in(l, "from", "transport.link.", 0, 255);
       const auto to = number_in(l, "to", "transport.link.", 0, 255);
       if (!from || !to) {
-        if (!l.get("from") || !l.get("to")) problem(l, "a [[transport.link]] needs 'from' and 'to'");
+        if (!l.get("from") || !l.get("to"))
+          problem(l, "a [[transport.link]] needs 'from' and 'to'");
         continue;
       }
       const auto team_id = static_cast<model::TeamId>(team);
@@ -207,20 +213,22 @@ class Parser {
       player.setup.name = name;
       player.where = at(p);
       player.team = static_cast<model::TeamId>(number_in(p, "team", where, 0, 255).value_or(0));
-      player.number = static_cast<model::PlayerId>(
-          number_in(p, "number", where, 1, 255).value_or(index));
+      player.number =
+          static_cast<model::PlayerId>(number_in(p, "number", where, 1, 255).value_or(index));
       if (!numbers.insert(player.team * 256 + player.number).second) {
         problem(p.get("number") ? *p.get("number") : static_cast<const toml::node&>(p),
                 fmt::format("player '{}' has the same team and number as another player", name));
       }
-      for (const auto& c : strings(p, "components", where)) player.setup.components.push_back({c, {}});
+      for (const auto& c : strings(p, "components", where))
+        player.setup.components.push_back({c, {}});
       for (const auto& s : strings(p, "skills", where)) player.setup.skills.push_back({s, {}});
       player.setup.inputs = strings(p, "inputs", where);
       if (auto* params = table(p, "params", where)) {
         for (const auto& [component, values] : *params) {
           const std::string cname(component.str());
           if (!values.is_table()) {
-            problem(values, fmt::format("'{}params.{}' must be a table of parameter values", where, cname));
+            problem(values,
+                    fmt::format("'{}params.{}' must be a table of parameter values", where, cname));
             continue;
           }
           ComponentConfig* target = nullptr;
@@ -242,10 +250,14 @@ class Parser {
             RawParameter raw;
             raw.name = std::string(pkey.str());
             raw.where = at(pnode);
-            if (auto b = pnode.value_exact<bool>()) raw.value = *b;
-            else if (auto i = pnode.value_exact<std::int64_t>()) raw.value = *i;
-            else if (auto d = pnode.value_exact<double>()) raw.value = *d;
-            else if (auto s = pnode.value_exact<std::string>()) raw.value = *s;
+            if (auto b = pnode.value_exact<bool>())
+              raw.value = *b;
+            else if (auto i = pnode.value_exact<std::int64_t>())
+              raw.value = *i;
+            else if (auto d = pnode.value_exact<double>())
+              raw.value = *d;
+            else if (auto s = pnode.value_exact<std::string>())
+              raw.value = *s;
             else {
               problem(pnode, fmt::format("{}: parameter '{}' must be a boolean, number or string",
                                          cname, raw.name));
@@ -256,7 +268,8 @@ class Parser {
           // TOML tables iterate by key; report problems in the order they were written.
           std::sort(target->parameters.begin(), target->parameters.end(),
                     [](const RawParameter& a, const RawParameter& b) {
-                      return std::pair(a.where.line, a.where.column) < std::pair(b.where.line, b.where.column);
+                      return std::pair(a.where.line, a.where.column) <
+                             std::pair(b.where.line, b.where.column);
                     });
         }
       }
@@ -279,8 +292,9 @@ ParsedConfig parse_config_string(std::string_view text, const std::string& sourc
     root = toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     const auto& begin = e.source().begin;
-    result.problems.push_back({{source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)},
-                               fmt::format("TOML syntax error: {}", e.description())});
+    result.problems.push_back(
+        {{source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)},
+         fmt::format("TOML syntax error: {}", e.description())});
     return result;
   }
   Parser(result, source_name, base_dir).parse(root);
@@ -299,7 +313,8 @@ ParsedConfig parse_config_file(const std::filesystem::path& file) {
   return result;
 }
 
-std::vector<ConfigProblem> check_config(const KernelConfig& config, const ComponentRegistry& registry) {
+std::vector<ConfigProblem> check_config(const KernelConfig& config,
+                                        const ComponentRegistry& registry) {
   std::vector<ConfigProblem> problems;
   for (const auto& player : config.players) {
     bool components_ok = true;
@@ -310,14 +325,16 @@ std::vector<ConfigProblem> check_config(const KernelConfig& config, const Compon
           try {
             registry.get(c.type);
           } catch (const Error& e) {
-            problems.push_back({player.where, fmt::format("player '{}': {}", player.setup.name, e.what())});
+            problems.push_back(
+                {player.where, fmt::format("player '{}': {}", player.setup.name, e.what())});
           }
           components_ok = false;
           continue;
         }
         std::vector<ParameterProblem> found;
         Parameters::validate(c.type, type->spec.parameters(), c.parameters, found);
-        for (auto& f : found) problems.push_back({f.where.known() ? f.where : player.where, f.message});
+        for (auto& f : found)
+          problems.push_back({f.where.known() ? f.where : player.where, f.message});
         if (!found.empty()) components_ok = false;
       }
     }

@@ -139,9 +139,12 @@ void InProcessBus::deliver(TimePoint now) {
   // due message) or (un)subscribe, so nothing may be held across the call.
   while (!queue.empty() && queue.begin()->first.first <= now) {
     Impl::InFlight item = std::move(queue.extract(queue.begin()).mapped());
-    const auto receiver = impl_->handlers.find(item.link.second);
-    if (receiver == impl_->handlers.end()) continue;
     LinkStatistics& statistics = impl_->channels.at(item.link).statistics;
+    const auto receiver = impl_->handlers.find(item.link.second);
+    if (receiver == impl_->handlers.end()) {
+      ++statistics.dropped;  // the receiver left while the message was on its way
+      continue;
+    }
     const double latency = seconds(item.arrival - item.message.header.sent);
     ++statistics.delivered;
     statistics.latency_sum_s += latency;

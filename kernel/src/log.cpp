@@ -35,6 +35,8 @@ spdlog::level::level_enum parse_level(std::string_view name) {
                           name));
 }
 
-void set_level(spdlog::level::level_enum level) { get().set_level(level); }
+void set_level(spdlog::level::level_enum level) {
+  get().set_level(level);
+}
 
 }  // namespace csf::log

@@ -13,11 +13,16 @@ namespace csf {
 
 const char* to_string(ParameterType type) {
   switch (type) {
-    case ParameterType::boolean: return "bool";
-    case ParameterType::integer: return "int";
-    case ParameterType::real: return "double";
-    case ParameterType::string: return "string";
-    case ParameterType::enumeration: return "enum";
+    case ParameterType::boolean:
+      return "bool";
+    case ParameterType::integer:
+      return "int";
+    case ParameterType::real:
+      return "double";
+    case ParameterType::string:
+      return "string";
+    case ParameterType::enumeration:
+      return "enum";
   }
   return "?";
 }
@@ -38,54 +43,48 @@ std::string to_string(const SourceLocation& where) {
   return fmt::format("{}:{}:{}", where.file, where.line, where.column);
 }
 
-ParameterSpec ParameterSpec::boolean(std::string name, bool default_value, std::string description) {
+namespace {
+ParameterSpec make_spec(std::string name, ParameterType type, ParameterValue default_value,
+                        std::string description) {
   ParameterSpec s;
   s.name = std::move(name);
-  s.type = ParameterType::boolean;
-  s.default_value = default_value;
+  s.type = type;
+  s.default_value = std::move(default_value);
   s.description = std::move(description);
   return s;
+}
+}  // namespace
+
+ParameterSpec ParameterSpec::boolean(std::string name, bool default_value,
+                                     std::string description) {
+  return make_spec(std::move(name), ParameterType::boolean, default_value, std::move(description));
 }
 
 ParameterSpec ParameterSpec::integer(std::string name, std::int64_t default_value,
                                      std::string description) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.type = ParameterType::integer;
-  s.default_value = default_value;
-  s.description = std::move(description);
-  return s;
+  return make_spec(std::move(name), ParameterType::integer, default_value, std::move(description));
 }
 
 ParameterSpec ParameterSpec::real(std::string name, double default_value, std::string unit,
                                   std::string description) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.type = ParameterType::real;
-  s.default_value = default_value;
+  ParameterSpec s =
+      make_spec(std::move(name), ParameterType::real, default_value, std::move(description));
   s.unit = std::move(unit);
-  s.description = std::move(description);
   return s;
 }
 
 ParameterSpec ParameterSpec::string(std::string name, std::string default_value,
                                     std::string description) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.type = ParameterType::string;
-  s.default_value = std::move(default_value);
-  s.description = std::move(description);
-  return s;
+  return make_spec(std::move(name), ParameterType::string, std::move(default_value),
+                   std::move(description));
 }
 
 ParameterSpec ParameterSpec::enumeration(std::string name, std::string default_value,
-                                         std::vector<std::string> choices, std::string description) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.type = ParameterType::enumeration;
-  s.default_value = std::move(default_value);
+                                         std::vector<std::string> choices,
+                                         std::string description) {
+  ParameterSpec s = make_spec(std::move(name), ParameterType::enumeration,
+                              std::move(default_value), std::move(description));
   s.choices = std::move(choices);
-  s.description = std::move(description);
   return s;
 }
 
@@ -97,8 +96,10 @@ ParameterSpec& ParameterSpec::range(std::optional<double> lo, std::optional<doub
 
 std::string ParameterSpec::allowed() const {
   switch (type) {
-    case ParameterType::boolean: return "true or false";
-    case ParameterType::string: return "any string";
+    case ParameterType::boolean:
+      return "true or false";
+    case ParameterType::string:
+      return "any string";
     case ParameterType::enumeration: {
       std::string list;
       for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
@@ -121,10 +122,14 @@ namespace {
 
 const char* value_type_name(const ParameterValue& v) {
   switch (v.index()) {
-    case 0: return "bool";
-    case 1: return "int";
-    case 2: return "double";
-    default: return "string";
+    case 0:
+      return "bool";
+    case 1:
+      return "int";
+    case 2:
+      return "double";
+    default:
+      return "string";
   }
 }
 
@@ -140,9 +145,9 @@ std::optional<ParameterValue> convert(const std::string& component, const Parame
                                       ErrorCode& code) {
   auto wrong_type = [&] {
     code = ErrorCode::parameter_type;
-    problem = fmt::format("{}: parameter '{}' must be {}, got {} {}; allowed: {}", component,
-                          spec.name, type_words(spec), value_type_name(raw), to_string(raw),
-                          spec.allowed());
+    problem =
+        fmt::format("{}: parameter '{}' must be {}, got {} {}; allowed: {}", component, spec.name,
+                    type_words(spec), value_type_name(raw), to_string(raw), spec.allowed());
     return std::nullopt;
   };
   auto out_of_range = [&](double x) -> bool {
@@ -182,9 +187,9 @@ std::optional<ParameterValue> convert(const std::string& component, const Parame
       if (!std::holds_alternative<std::string>(raw)) return wrong_type();
       const auto& s = std::get<std::string>(raw);
       if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
-        problem = fmt::format("{}: parameter '{}' = \"{}\" is not allowed{}; allowed: {}",
-                              component, spec.name, s, detail::did_you_mean(s, spec.choices),
-                              spec.allowed());
+        problem =
+            fmt::format("{}: parameter '{}' = \"{}\" is not allowed{}; allowed: {}", component,
+                        spec.name, s, detail::did_you_mean(s, spec.choices), spec.allowed());
         return std::nullopt;
       }
       return raw;
@@ -213,10 +218,10 @@ Parameters Parameters::validate(const std::string& component,
     if (spec == specs.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      problems.push_back({fmt::format("{}: unknown parameter '{}'{}; parameters: {}", component,
-                                      r.name, detail::did_you_mean(r.name, names),
-                                      known.empty() ? "(none)" : known),
-                          r.where, ErrorCode::parameter_unknown});
+      problems.push_back(
+          {fmt::format("{}: unknown parameter '{}'{}; parameters: {}", component, r.name,
+                       detail::did_you_mean(r.name, names), known.empty() ? "(none)" : known),
+           r.where, ErrorCode::parameter_unknown});
       continue;
     }
     if (!seen.insert(r.name).second) {
@@ -260,12 +265,11 @@ const ParameterValue& Parameters::at(const std::string& name, ParameterType want
                 fmt::format("parameter '{}' is not declared by this component", name));
   }
   const ParameterType type = types_.at(name);
-  const bool compatible = type == wanted || (wanted == ParameterType::string &&
-                                             type == ParameterType::enumeration);
+  const bool compatible =
+      type == wanted || (wanted == ParameterType::string && type == ParameterType::enumeration);
   if (!compatible) {
-    throw Error(ErrorCode::parameter_type,
-                fmt::format("parameter '{}' is declared {}, read as {}", name, to_string(type),
-                            to_string(wanted)));
+    throw Error(ErrorCode::parameter_type, fmt::format("parameter '{}' is declared {}, read as {}",
+                                                       name, to_string(type), to_string(wanted)));
   }
   return it->second;
 }

@@ -24,7 +24,8 @@ const std::string kSkillStage = "<skills>";
 
 // Runs `fn`, turning any exception into a failure of `component` in the report.
 template <class Fn>
-bool guarded(CycleReport& report, const std::string& player, const std::string& component, Fn&& fn) {
+bool guarded(CycleReport& report, const std::string& player, const std::string& component,
+             Fn&& fn) {
   try {
     fn();
     return true;
@@ -90,7 +91,8 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
     for (const auto& name : setup.inputs) {
       const RepresentationId id = find_representation(name);
       if (id == kNoRepresentation) {
-        throw Error(ErrorCode::config_invalid, fmt::format("unknown input representation '{}'", name));
+        throw Error(ErrorCode::config_invalid,
+                    fmt::format("unknown input representation '{}'", name));
       }
       inputs.push_back(id);
     }
@@ -116,7 +118,8 @@ Player::~Player() = default;
 
 std::vector<std::string> Player::schedule() const {
   std::vector<std::string> names;
-  for (std::size_t i : order_) names.push_back(i < units_.size() ? units_[i].spec().name() : kSkillStage);
+  for (std::size_t i : order_)
+    names.push_back(i < units_.size() ? units_[i].spec().name() : kSkillStage);
   return names;
 }
 
@@ -168,7 +171,8 @@ void Player::run_skill_stage(CycleReport& report, TimePoint now, Duration period
     }
     if (next == kNone) {
       report.failures.push_back(
-          {kSkillStage, fmt::format("selected skill '{}' is not one of this player's skills", wanted)});
+          {kSkillStage,
+           fmt::format("selected skill '{}' is not one of this player's skills", wanted)});
       log::get().error("player {}: {}", name_, report.failures.back().message);
     }
   }

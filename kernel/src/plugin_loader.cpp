@@ -7,12 +7,17 @@
 
 namespace csf {
 
-const char* kernel_compiler_tag() { return CSF_COMPILER_TAG; }
-std::uint32_t kernel_abi_version() { return CSF_ABI_VERSION; }
+const char* kernel_compiler_tag() {
+  return CSF_COMPILER_TAG;
+}
+std::uint32_t kernel_abi_version() {
+  return CSF_ABI_VERSION;
+}
 
 namespace {
 
-[[noreturn]] void refuse(const std::filesystem::path& file, ErrorCode code, const std::string& why) {
+[[noreturn]] void refuse(const std::filesystem::path& file, ErrorCode code,
+                         const std::string& why) {
   throw Error(code, fmt::format("{}: {}", file.string(), why));
 }
 
@@ -40,7 +45,8 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   }
   const auto entry_fn = reinterpret_cast<csf_plugin_entry_fn>(entry);
   const csf_plugin_descriptor* d = entry_fn();
-  if (d == nullptr) refuse(file, ErrorCode::plugin_bad_descriptor, "entry point returned no descriptor");
+  if (d == nullptr)
+    refuse(file, ErrorCode::plugin_bad_descriptor, "entry point returned no descriptor");
   if (d->magic != CSF_PLUGIN_MAGIC) {
     refuse(file, ErrorCode::plugin_bad_magic,
            fmt::format("wrong magic number {:#018x} (expected {:#018x}): not a csf plugin "
@@ -62,7 +68,8 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   }
   if (d->descriptor_size < sizeof(csf_plugin_descriptor) || d->plugin_name == nullptr ||
       d->plugin_version == nullptr || (d->component_count > 0 && d->components == nullptr)) {
-    refuse(file, ErrorCode::plugin_bad_descriptor, "malformed descriptor (size, name or components)");
+    refuse(file, ErrorCode::plugin_bad_descriptor,
+           "malformed descriptor (size, name or components)");
   }
 
   LoadedPlugin plugin;
@@ -76,7 +83,8 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   for (std::size_t i = 0; i < d->component_count; ++i) {
     const ComponentFactory* factory = d->components[i];
     if (factory == nullptr || factory->describe == nullptr || factory->create == nullptr) {
-      refuse(file, ErrorCode::plugin_bad_descriptor, fmt::format("component #{} has no factory", i));
+      refuse(file, ErrorCode::plugin_bad_descriptor,
+             fmt::format("component #{} has no factory", i));
     }
     ComponentType type;
     try {
@@ -86,7 +94,8 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
              fmt::format("component #{} could not describe itself: {}", i, e.what()));
     }
     const std::string& name = type.spec.name();
-    if (name.empty()) refuse(file, ErrorCode::plugin_bad_descriptor, fmt::format("component #{} has no name", i));
+    if (name.empty())
+      refuse(file, ErrorCode::plugin_bad_descriptor, fmt::format("component #{} has no name", i));
     if (!names.insert(name).second) {
       refuse(file, ErrorCode::duplicate_component,
              fmt::format("component name '{}' is registered twice in this plugin", name));
@@ -94,8 +103,9 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
     if ((type.spec.kind() == ComponentKind::skill) != factory->is_skill) {
       refuse(file, ErrorCode::plugin_bad_descriptor,
              fmt::format("component '{}' {}", name,
-                         factory->is_skill ? "derives from csf::Skill but declares another kind"
-                                           : "declares kind skill but does not derive from csf::Skill"));
+                         factory->is_skill
+                             ? "derives from csf::Skill but declares another kind"
+                             : "declares kind skill but does not derive from csf::Skill"));
     }
     check_parameter_defaults(file, type.spec);
     type.factory = factory;

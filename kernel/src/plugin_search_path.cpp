@@ -79,16 +79,17 @@ PluginCandidates find_plugin_files(const std::vector<std::filesystem::path>& ent
         if (f.path().extension() == ".so") files.push_back(f.path());
       }
       if (ec) {
-        result.errors.push_back({entry, ErrorCode::io,
-                                 fmt::format("{}: cannot list directory: {}", entry.string(), ec.message())});
+        result.errors.push_back(
+            {entry, ErrorCode::io,
+             fmt::format("{}: cannot list directory: {}", entry.string(), ec.message())});
       }
       std::sort(files.begin(), files.end());
       for (const auto& f : files) add(f);
     } else if (std::filesystem::exists(entry, ec)) {
       add(entry);
     } else {
-      result.errors.push_back({entry, ErrorCode::io,
-                               fmt::format("{}: no such file or directory", entry.string())});
+      result.errors.push_back(
+          {entry, ErrorCode::io, fmt::format("{}: no such file or directory", entry.string())});
     }
   }
   return result;

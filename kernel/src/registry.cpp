@@ -17,7 +17,8 @@ std::string ComponentRegistry::add_type(ComponentType type) {
   if (auto it = types_.find(name); it != types_.end()) {
     const auto& first = it->second->plugin_file;
     const std::string origin = first.empty() ? it->second->plugin_name : first.string();
-    const std::string self = type.plugin_file.empty() ? type.plugin_name : type.plugin_file.string();
+    const std::string self =
+        type.plugin_file.empty() ? type.plugin_name : type.plugin_file.string();
     return fmt::format("{}: component '{}' is already provided by {}", self, name, origin);
   }
   types_.emplace(name, std::make_shared<const ComponentType>(std::move(type)));
@@ -93,7 +94,8 @@ ComponentInstance ComponentRegistry::instantiate(const std::string& name,
   try {
     instance.object->configure(instance.parameters);
   } catch (const std::exception& e) {
-    throw Error(ErrorCode::config_invalid, fmt::format("{}: configure() failed: {}", name, e.what()));
+    throw Error(ErrorCode::config_invalid,
+                fmt::format("{}: configure() failed: {}", name, e.what()));
   }
   return instance;
 }

@@ -13,9 +13,10 @@ namespace csf {
 namespace {
 
 // Finds one cycle among the nodes not yet scheduled; returns it as "'A' -> rep -> 'B' -> ...".
-std::string describe_cycle(const std::vector<ScheduleNode>& nodes,
-                           const std::vector<std::vector<std::pair<std::size_t, RepresentationId>>>& out,
-                           const std::vector<bool>& done) {
+std::string describe_cycle(
+    const std::vector<ScheduleNode>& nodes,
+    const std::vector<std::vector<std::pair<std::size_t, RepresentationId>>>& out,
+    const std::vector<bool>& done) {
   enum class Mark { none, active, finished };
   std::vector<Mark> mark(nodes.size(), Mark::none);
   std::vector<std::pair<std::size_t, RepresentationId>> stack;  // (node, rep leading to next)
@@ -30,7 +31,8 @@ std::string describe_cycle(const std::vector<ScheduleNode>& nodes,
         auto start = std::find_if(stack.begin(), stack.end(),
                                   [&](const auto& e) { return e.first == next; });
         for (auto it = start; it != stack.end(); ++it) {
-          found += fmt::format("'{}' -> {} -> ", nodes[it->first].name, representation_name(it->second));
+          found +=
+              fmt::format("'{}' -> {} -> ", nodes[it->first].name, representation_name(it->second));
         }
         found += fmt::format("'{}'", nodes[next].name);
         return true;
@@ -104,7 +106,8 @@ std::vector<std::size_t> build_schedule(const std::vector<ScheduleNode>& nodes,
 
   // Kahn's algorithm; among ready nodes the earliest kind, then the earliest declared, goes first.
   auto later = [&](std::size_t a, std::size_t b) {
-    return std::pair(static_cast<int>(nodes[a].kind), a) > std::pair(static_cast<int>(nodes[b].kind), b);
+    return std::pair(static_cast<int>(nodes[a].kind), a) >
+           std::pair(static_cast<int>(nodes[b].kind), b);
   };
   std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> ready(later);
   for (std::size_t n = 0; n < nodes.size(); ++n) {

@@ -18,7 +18,8 @@ std::shared_ptr<SharedLibrary> SharedLibrary::open(const std::filesystem::path& 
   }
   std::ifstream in(file, std::ios::binary);
   std::array<char, 4> magic{};
-  if (!in || !in.read(magic.data(), magic.size()) || magic != std::array<char, 4>{0x7f, 'E', 'L', 'F'}) {
+  if (!in || !in.read(magic.data(), magic.size()) ||
+      magic != std::array<char, 4>{0x7f, 'E', 'L', 'F'}) {
     throw Error(ErrorCode::plugin_not_a_library,
                 fmt::format("{}: not a shared library (no ELF header)", file.string()));
   }
@@ -26,8 +27,9 @@ std::shared_ptr<SharedLibrary> SharedLibrary::open(const std::filesystem::path& 
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* reason = dlerror();
-    throw Error(ErrorCode::plugin_open_failed,
-                fmt::format("{}: cannot be loaded: {}", file.string(), reason ? reason : "unknown"));
+    throw Error(
+        ErrorCode::plugin_open_failed,
+        fmt::format("{}: cannot be loaded: {}", file.string(), reason ? reason : "unknown"));
   }
   return std::shared_ptr<SharedLibrary>(new SharedLibrary(file, handle));
 }

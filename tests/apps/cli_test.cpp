@@ -19,13 +19,14 @@ struct Result {
 };
 
 Result run(const std::string& args, bool merge_stderr = true) {
-  const std::string command =
-      fmt::format("env -u CSF_PLUGIN_PATH '{}' {}{}", CSF_EXECUTABLE, args, merge_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string command = fmt::format("env -u CSF_PLUGIN_PATH '{}' {}{}", CSF_EXECUTABLE, args,
+                                          merge_stderr ? " 2>&1" : " 2>/dev/null");
   Result r;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
   std::array<char, 4096> buffer{};
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) r.out.append(buffer.data(), n);
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    r.out.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
@@ -56,13 +57,15 @@ TEST(Cli, PluginsListsTheBuildTreesPluginsByDefault) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("plugin hello_skill 0.1.0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("GoToPose [skill]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("param k_rho: double = 0.8; allowed [0.01, 10] 1/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("param k_rho: double = 0.8; allowed [0.01, 10] 1/s"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("requires: csf.model.WorldModel"), std::string::npos) << r.out;
 }
 
 TEST(Cli, PluginsJsonHasEveryField) {
-  const auto r = run(fmt::format("plugins --no-default-path --path {} --format json", test_plugin("good_plugin")),
-                     false);
+  const auto r = run(
+      fmt::format("plugins --no-default-path --path {} --format json", test_plugin("good_plugin")),
+      false);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["plugins"].size(), 1u);
@@ -88,9 +91,10 @@ TEST(Cli, PluginsJsonHasEveryField) {
 }
 
 TEST(Cli, PluginsReportsEveryRefusedFileAndExitsOne) {
-  const auto r = run(fmt::format("plugins --no-default-path --path {} --path {} --path {} --format json",
-                                 test_plugin("good_plugin"), test_plugin("bad_abi"), test_plugin("no_entry")),
-                     false);
+  const auto r =
+      run(fmt::format("plugins --no-default-path --path {} --path {} --path {} --format json",
+                      test_plugin("good_plugin"), test_plugin("bad_abi"), test_plugin("no_entry")),
+          false);
   EXPECT_EQ(r.status, 1);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["plugins"].size(), 1u);
@@ -99,17 +103,20 @@ TEST(Cli, PluginsReportsEveryRefusedFileAndExitsOne) {
   EXPECT_EQ(j["errors"][0]["file"], test_plugin("bad_abi"));
   EXPECT_EQ(j["errors"][1]["code"], "plugin_no_entry_point");
 
-  const auto text = run(fmt::format("plugins --no-default-path --path {}", test_plugin("bad_magic")));
+  const auto text =
+      run(fmt::format("plugins --no-default-path --path {}", test_plugin("bad_magic")));
   EXPECT_EQ(text.status, 1);
-  EXPECT_NE(text.out.find("error: " + test_plugin("bad_magic") + ": wrong magic number"), std::string::npos)
+  EXPECT_NE(text.out.find("error: " + test_plugin("bad_magic") + ": wrong magic number"),
+            std::string::npos)
       << text.out;
 }
 
 TEST(Cli, PluginsFindsPluginsThroughTheEnvironment) {
   const auto r = run(fmt::format("plugins --no-default-path --format json"));
   EXPECT_EQ(nlohmann::json::parse(r.out.substr(r.out.find('{')))["plugins"].size(), 0u);
-  const std::string command = fmt::format("CSF_PLUGIN_PATH={}/good_plugin '{}' plugins --no-default-path 2>&1",
-                                          CSF_TEST_PLUGIN_DIR, CSF_EXECUTABLE);
+  const std::string command =
+      fmt::format("CSF_PLUGIN_PATH={}/good_plugin '{}' plugins --no-default-path 2>&1",
+                  CSF_TEST_PLUGIN_DIR, CSF_EXECUTABLE);
   FILE* pipe = ::popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::array<char, 8192> buffer{};
@@ -125,14 +132,17 @@ TEST(Cli, ConfigCheckAcceptsTheExampleConfiguration) {
 }
 
 TEST(Cli, ConfigCheckReportsProblemsWithPositionsAndExitsOne) {
-  const auto file = std::filesystem::temp_directory_path() / fmt::format("csf_cli_{}.toml", ::getpid());
-  std::ofstream(file) << "[players.s]\nskills = [\"GoToPose\"]\ninputs = [\"csf.model.WorldModel\", "
-                         "\"csf.model.SkillSelection\"]\n[players.s.params.GoToPose]\nk_rho = 99.0\n";
+  const auto file =
+      std::filesystem::temp_directory_path() / fmt::format("csf_cli_{}.toml", ::getpid());
+  std::ofstream(file)
+      << "[players.s]\nskills = [\"GoToPose\"]\ninputs = [\"csf.model.WorldModel\", "
+         "\"csf.model.SkillSelection\"]\n[players.s.params.GoToPose]\nk_rho = 99.0\n";
   const auto r = run(fmt::format("config check {}", file.string()));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find(file.string() + ":5:9: error: GoToPose: parameter 'k_rho' = 99 is out of range; "
-                                       "allowed: [0.01, 10] 1/s"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(file.string() + ":5:9: error: GoToPose: parameter 'k_rho' = 99 is out of range; "
+                                 "allowed: [0.01, 10] 1/s"),
+      std::string::npos)
       << r.out;
   const auto j = run(fmt::format("config check --format json {}", file.string()), false);
   EXPECT_EQ(j.status, 1);
@@ -147,7 +157,8 @@ TEST(Cli, ConfigCheckReportsProblemsWithPositionsAndExitsOne) {
 TEST(Cli, ConfigCheckOfAMissingFileIsAnIoError) {
   const auto r = run("config check /nonexistent/x.toml");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("/nonexistent/x.toml: cannot open configuration file"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/x.toml: cannot open configuration file"), std::string::npos)
+      << r.out;
 }
 
 }  // namespace

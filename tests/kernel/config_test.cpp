@@ -1,7 +1,7 @@
 // TOML configuration: parsed values, and every problem with file:line:column.
-#include <csf/config.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <csf/config.hpp>
 
 #include "kernel/test_components.hpp"
 
@@ -74,8 +74,9 @@ fail = false
   EXPECT_EQ(keeper.name, "keeper");
   ASSERT_EQ(keeper.skills.size(), 1u);
   ASSERT_EQ(keeper.skills[0].parameters.size(), 2u);
-  const auto& speed = keeper.skills[0].parameters[0].name == "speed" ? keeper.skills[0].parameters[0]
-                                                                     : keeper.skills[0].parameters[1];
+  const auto& speed = keeper.skills[0].parameters[0].name == "speed"
+                          ? keeper.skills[0].parameters[0]
+                          : keeper.skills[0].parameters[1];
   EXPECT_EQ(speed.name, "speed");
   EXPECT_EQ(std::get<double>(speed.value), 1.5);
   // The location is the value's: line of "speed = 1.5", column 9.
@@ -106,20 +107,25 @@ components = "MakeAlpha"
 )");
   const auto m = messages(parsed.problems);
   ASSERT_EQ(m.size(), 5u);
-  EXPECT_EQ(m[0], "team.toml:2:1: error: unknown key 'kernel.cycle_period'; did you mean "
-                  "'cycle_period_ms'?; known keys: cycle_period_ms, clock, seed");
-  EXPECT_EQ(m[1], "team.toml:3:9: error: 'kernel.clock' = \"sundial\" is not allowed; allowed: one "
-                  "of {simulated, wall}");
+  EXPECT_EQ(m[0],
+            "team.toml:2:1: error: unknown key 'kernel.cycle_period'; did you mean "
+            "'cycle_period_ms'?; known keys: cycle_period_ms, clock, seed");
+  EXPECT_EQ(m[1],
+            "team.toml:3:9: error: 'kernel.clock' = \"sundial\" is not allowed; allowed: one "
+            "of {simulated, wall}");
   EXPECT_THAT(m[2], HasSubstr("team.toml:7:9: error: unknown log level 'loud'"));
   EXPECT_EQ(m[3], "team.toml:5:8: error: 'transport.loss' = 1.5 is out of range; allowed: [0, 1]");
   EXPECT_EQ(m[4], "team.toml:9:14: error: 'players.a.components' must be an array of strings");
 }
 
 TEST(Config, ParamsForAComponentThePlayerDoesNotHaveAreReported) {
-  const auto parsed = parse("[players.a]\ncomponents = [\"MakeAlpha\"]\n[players.a.params.MakeAlfa]\nx = 1\n");
+  const auto parsed =
+      parse("[players.a]\ncomponents = [\"MakeAlpha\"]\n[players.a.params.MakeAlfa]\nx = 1\n");
   ASSERT_EQ(parsed.problems.size(), 1u);
-  EXPECT_THAT(parsed.problems[0].message,
-              HasSubstr("'MakeAlfa' is not in this player's components or skills; did you mean 'MakeAlpha'?"));
+  EXPECT_THAT(
+      parsed.problems[0].message,
+      HasSubstr(
+          "'MakeAlfa' is not in this player's components or skills; did you mean 'MakeAlpha'?"));
 }
 
 TEST(Config, CheckFindsUnknownComponentsBadParametersAndScheduleProblems) {
@@ -140,12 +146,17 @@ components = ["MakeAlpa"]
   ASSERT_TRUE(parsed.ok()) << messages(parsed.problems)[0];
   const auto m = messages(csf::check_config(parsed.config, registry));
   ASSERT_EQ(m.size(), 4u);
-  EXPECT_EQ(m[0], "team.toml:6:9: error: RecordingSkill: parameter 'speed' = 3 is out of range; "
-                  "allowed: [0, 2] m/s");
-  EXPECT_THAT(m[1], HasSubstr("team.toml:7:9: error: RecordingSkill: unknown parameter 'spede'; did you mean 'speed'?"));
-  EXPECT_EQ(m[2], "team.toml:8:1: error: player 'b': component 'AlphaToBeta' requires 'test.Alpha', "
-                  "which no component provides");
-  EXPECT_EQ(m[3], "team.toml:10:1: error: player 'c': unknown component 'MakeAlpa'; did you mean 'MakeAlpha'?");
+  EXPECT_EQ(m[0],
+            "team.toml:6:9: error: RecordingSkill: parameter 'speed' = 3 is out of range; "
+            "allowed: [0, 2] m/s");
+  EXPECT_THAT(m[1], HasSubstr("team.toml:7:9: error: RecordingSkill: unknown parameter 'spede'; "
+                              "did you mean 'speed'?"));
+  EXPECT_EQ(m[2],
+            "team.toml:8:1: error: player 'b': component 'AlphaToBeta' requires 'test.Alpha', "
+            "which no component provides");
+  EXPECT_EQ(
+      m[3],
+      "team.toml:10:1: error: player 'c': unknown component 'MakeAlpa'; did you mean 'MakeAlpha'?");
 }
 
 TEST(Config, AMissingFileIsAnIoError) {
@@ -159,7 +170,8 @@ TEST(Config, AMissingFileIsAnIoError) {
 }
 
 TEST(Config, TheShippedExampleConfigurationParses) {
-  const auto parsed = csf::parse_config_file(std::string(CSF_TEST_SOURCE_DIR) + "/../examples/config/hello.toml");
+  const auto parsed =
+      csf::parse_config_file(std::string(CSF_TEST_SOURCE_DIR) + "/../examples/config/hello.toml");
   EXPECT_TRUE(parsed.ok()) << (parsed.ok() ? "" : csf::format_problem(parsed.problems[0]));
 }
 

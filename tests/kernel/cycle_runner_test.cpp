@@ -1,6 +1,6 @@
 // The cycle runner on the simulated clock: fixed period, deterministic, as fast as possible.
-#include <csf/cycle_runner.hpp>
 #include <gtest/gtest.h>
+#include <csf/cycle_runner.hpp>
 
 #include "kernel/test_components.hpp"
 

@@ -1,9 +1,9 @@
 // The test kit, used on the tree's own test plugins as a plugin author would.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <csf/model/geometry.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/testing/harness.hpp>
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -75,7 +75,10 @@ TEST(TestKit, ParametersAreValidatedAsInAMatch) {
     ComponentHarness h(plugin.registry(), "Creep", {{"mode", "warp"}});
     FAIL();
   } catch (const csf::Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("Creep: parameter 'mode' = \"warp\" is not allowed; allowed: one of {slow, fast}"));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr(
+            "Creep: parameter 'mode' = \"warp\" is not allowed; allowed: one of {slow, fast}"));
   }
 }
 

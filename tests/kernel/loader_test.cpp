@@ -1,16 +1,16 @@
 // The plugin loader: each way a file can be refused gives one message naming the file and the
 // reason; a good plugin loads and stays loaded while its objects live.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
 #include <csf/model/geometry.hpp>
 #include <csf/plugin_loader.hpp>
 #include <csf/registry.hpp>
-#include <dlfcn.h>
-#include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cstdlib>
-#include <set>
 #include <filesystem>
+#include <set>
 #include <string>
 
 namespace {
@@ -44,7 +44,8 @@ TEST(PluginLoader, LoadsAGoodPluginWithItsDescriptorAndComponents) {
   EXPECT_EQ(plugin.components[1].spec.name(), "Creep");
   EXPECT_EQ(plugin.components[1].spec.kind(), csf::ComponentKind::skill);
   ASSERT_EQ(plugin.components[0].spec.provided().size(), 1u);
-  EXPECT_EQ(plugin.components[0].spec.provided()[0].id, csf::representation_id<csf::model::Pose2D>());
+  EXPECT_EQ(plugin.components[0].spec.provided()[0].id,
+            csf::representation_id<csf::model::Pose2D>());
 }
 
 TEST(PluginLoader, RefusesAFileThatIsNotASharedLibrary) {
@@ -63,9 +64,9 @@ TEST(PluginLoader, RefusesALibraryWithoutEntryPoint) {
   const auto file = plugin_file("no_entry");
   const csf::Error e = refusal(file);
   EXPECT_EQ(e.code(), csf::ErrorCode::plugin_no_entry_point);
-  EXPECT_EQ(std::string(e.what()),
-            file.string() + ": no entry point 'csf_plugin_entry' (not a csf plugin, or "
-                            "CSF_PLUGIN(...) is missing)");
+  EXPECT_EQ(std::string(e.what()), file.string() +
+                                       ": no entry point 'csf_plugin_entry' (not a csf plugin, or "
+                                       "CSF_PLUGIN(...) is missing)");
 }
 
 TEST(PluginLoader, RefusesAWrongMagicNumber) {
@@ -73,8 +74,9 @@ TEST(PluginLoader, RefusesAWrongMagicNumber) {
   const csf::Error e = refusal(file);
   EXPECT_EQ(e.code(), csf::ErrorCode::plugin_bad_magic);
   EXPECT_EQ(std::string(e.what()),
-            file.string() + ": wrong magic number 0x1234567890abcdef (expected 0x4353462d504c5547): "
-                            "not a csf plugin descriptor");
+            file.string() +
+                ": wrong magic number 0x1234567890abcdef (expected 0x4353462d504c5547): "
+                "not a csf plugin descriptor");
 }
 
 TEST(PluginLoader, RefusesAnotherAbiVersion) {
@@ -83,7 +85,8 @@ TEST(PluginLoader, RefusesAnotherAbiVersion) {
   EXPECT_EQ(e.code(), csf::ErrorCode::plugin_abi_mismatch);
   EXPECT_EQ(std::string(e.what()),
             file.string() + ": built for kernel ABI version 999, this kernel has ABI version " +
-                std::to_string(csf::kernel_abi_version()) + "; rebuild the plugin against this csf");
+                std::to_string(csf::kernel_abi_version()) +
+                "; rebuild the plugin against this csf");
 }
 
 TEST(PluginLoader, RefusesAnotherCompilerTag) {
@@ -119,10 +122,12 @@ TEST(ComponentRegistry, RefusesAComponentNameAlreadyProvidedByAnotherPlugin) {
 
 TEST(ComponentRegistry, ScanningADirectoryReportsEveryRefusedFileAndLoadsTheRest) {
   // All the test plugins in one directory, as a user's messy plugin folder would be.
-  const fs::path dir = fs::temp_directory_path() / ("csf_loader_scan_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("csf_loader_scan_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const char* name : {"good_plugin", "no_entry", "bad_magic", "bad_abi", "bad_tag", "not_a_library"}) {
+  for (const char* name :
+       {"good_plugin", "no_entry", "bad_magic", "bad_abi", "bad_tag", "not_a_library"}) {
     fs::copy_file(plugin_file(name), dir / plugin_file(name).filename());
   }
   fs::copy_file(plugin_file("good_plugin"), dir / "README.txt");  // not *.so: not a candidate

@@ -1,14 +1,14 @@
 // Parameter validation: unknown names, wrong types and out-of-range values are errors that name
 // the component, the parameter and the allowed values.
-#include <csf/parameters.hpp>
 #include <gtest/gtest.h>
+#include <csf/parameters.hpp>
 
 #include <string>
 
 namespace {
 
-using csf::ParameterSpec;
 using csf::Parameters;
+using csf::ParameterSpec;
 using csf::RawParameter;
 
 std::vector<ParameterSpec> specs() {
@@ -63,7 +63,8 @@ TEST(Parameters, WrongTypeNamesTheExpectedTypeAndUnit) {
   EXPECT_EQ(message,
             "Kicker: parameter 'speed' must be double (m/s), got string \"fast\"; allowed: "
             "[0, 2] m/s");
-  EXPECT_NE(error_of({{"retries", 1.5, {}}}).find("must be int, got double 1.5"), std::string::npos);
+  EXPECT_NE(error_of({{"retries", 1.5, {}}}).find("must be int, got double 1.5"),
+            std::string::npos);
   EXPECT_NE(error_of({{"strong", std::int64_t{1}, {}}}).find("must be bool"), std::string::npos);
 }
 

@@ -1,9 +1,9 @@
 // A player: instantiation, order, enforcement of requires/provides at run time, isolation of a
 // component that throws, and the skill stage.
-#include <csf/model/motion.hpp>
-#include <csf/player.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <csf/model/motion.hpp>
+#include <csf/player.hpp>
 
 #include "kernel/test_components.hpp"
 
@@ -44,7 +44,8 @@ class PlayerTest : public testing::Test {
 };
 
 TEST_F(PlayerTest, RunsComponentsInDependencyOrder) {
-  Player p(registry_, {"p1", components({"BetaToGamma", "NeedsGamma", "AlphaToBeta", "MakeAlpha"}), {}, {}});
+  Player p(registry_,
+           {"p1", components({"BetaToGamma", "NeedsGamma", "AlphaToBeta", "MakeAlpha"}), {}, {}});
   EXPECT_THAT(p.schedule(), ElementsAre("MakeAlpha", "AlphaToBeta", "BetaToGamma", "NeedsGamma"));
   EXPECT_TRUE(cycle(p).ok());
   EXPECT_THAT(journal(), ElementsAre("MakeAlpha", "AlphaToBeta", "BetaToGamma", "NeedsGamma:11"));
@@ -55,13 +56,16 @@ TEST_F(PlayerTest, ConstructionErrorsNameThePlayer) {
   auto e = construction_error({"keeper", components({"AlphaToBeta"}), {}, {}});
   EXPECT_EQ(e.code(), csf::ErrorCode::schedule_missing_provider);
   EXPECT_EQ(std::string(e.what()),
-            "player 'keeper': component 'AlphaToBeta' requires 'test.Alpha', which no component provides");
+            "player 'keeper': component 'AlphaToBeta' requires 'test.Alpha', which no component "
+            "provides");
   e = construction_error({"keeper", components({"MakeAlpha", "AlsoMakeAlpha"}), {}, {}});
   EXPECT_EQ(e.code(), csf::ErrorCode::schedule_duplicate_provider);
-  e = construction_error({"keeper", components({"AlphaToBeta", "BetaToGamma", "GammaToAlpha"}), {}, {}});
+  e = construction_error(
+      {"keeper", components({"AlphaToBeta", "BetaToGamma", "GammaToAlpha"}), {}, {}});
   EXPECT_EQ(e.code(), csf::ErrorCode::schedule_cycle);
   e = construction_error({"keeper", components({"MakeAlfa"}), {}, {}});
-  EXPECT_EQ(std::string(e.what()), "player 'keeper': unknown component 'MakeAlfa'; did you mean 'MakeAlpha'?");
+  EXPECT_EQ(std::string(e.what()),
+            "player 'keeper': unknown component 'MakeAlfa'; did you mean 'MakeAlpha'?");
   e = construction_error({"keeper", components({"RecordingSkill"}), {}, {}});
   EXPECT_THAT(e.what(), HasSubstr("'RecordingSkill' is a skill; list it under skills"));
   e = construction_error({"keeper", {}, components({"MakeAlpha"}), {}});
@@ -74,7 +78,9 @@ TEST_F(PlayerTest, BadParametersAreRefusedNamingComponentAndParameter) {
   PlayerSetup setup{"p", components({"MakeAlpha"}), {{"RecordingSkill", {{"speed", 7.0, {}}}}}, {}};
   const auto e = construction_error(setup);
   EXPECT_EQ(e.code(), csf::ErrorCode::parameter_range);
-  EXPECT_THAT(e.what(), HasSubstr("RecordingSkill: parameter 'speed' = 7 is out of range; allowed: [0, 2] m/s"));
+  EXPECT_THAT(
+      e.what(),
+      HasSubstr("RecordingSkill: parameter 'speed' = 7 is out of range; allowed: [0, 2] m/s"));
 }
 
 TEST_F(PlayerTest, HostInputsSatisfyRequirements) {
@@ -88,7 +94,8 @@ TEST_F(PlayerTest, HostInputsSatisfyRequirements) {
 }
 
 TEST_F(PlayerTest, AThrowingComponentIsReportedAndThePlayerKeepsRunning) {
-  Player p(registry_, {"p", components({"MakeAlpha", "Throws", "BetaToGamma", "NeedsGamma"}), {}, {}});
+  Player p(registry_,
+           {"p", components({"MakeAlpha", "Throws", "BetaToGamma", "NeedsGamma"}), {}, {}});
   for (int i = 0; i < 3; ++i) {
     const auto report = cycle(p);
     ASSERT_EQ(report.failures.size(), 1u);
@@ -108,20 +115,24 @@ TEST_F(PlayerTest, ReadingOrWritingUndeclaredRepresentationsIsEnforced) {
     const auto report = cycle(p);
     ASSERT_EQ(report.failures.size(), 1u);
     EXPECT_EQ(report.failures[0].message,
-              "component 'ReadsUndeclared' reads 'test.Gamma', which it does not declare in requires or provides");
+              "component 'ReadsUndeclared' reads 'test.Gamma', which it does not declare in "
+              "requires or provides");
   }
   {
     Player p(registry_, {"p", components({"MakeAlpha", "WritesUndeclared"}), {}, {}});
     const auto report = cycle(p);
     ASSERT_EQ(report.failures.size(), 1u);
-    EXPECT_EQ(report.failures[0].message,
-              "component 'WritesUndeclared' writes 'test.Alpha', which it does not declare in provides");
+    EXPECT_EQ(
+        report.failures[0].message,
+        "component 'WritesUndeclared' writes 'test.Alpha', which it does not declare in provides");
     EXPECT_EQ(p.blackboard().get<kernel_test::Alpha>().value, 1);  // untouched by the intruder
   }
 }
 
 TEST_F(PlayerTest, SkillStageRunsOnlyTheSelectedSkillAndSwitchesWithStopAndStart) {
-  Player p(registry_, {"p", components({"MakeAlpha"}), components({"RecordingSkill", "OtherSkill"}),
+  Player p(registry_, {"p",
+                       components({"MakeAlpha"}),
+                       components({"RecordingSkill", "OtherSkill"}),
                        {"csf.model.SkillSelection"}});
   EXPECT_THAT(p.schedule(), ElementsAre("MakeAlpha", "<skills>"));
   auto& selection = p.blackboard().get<csf::model::SkillSelection>();
@@ -135,16 +146,18 @@ TEST_F(PlayerTest, SkillStageRunsOnlyTheSelectedSkillAndSwitchesWithStopAndStart
   EXPECT_EQ(p.active_skill(), "OtherSkill");
   selection.skill = "";
   EXPECT_EQ(cycle(p).skill, "");
-  EXPECT_THAT(journal(), ElementsAre("MakeAlpha", "RecordingSkill.start", "RecordingSkill.tick",
-                                     "MakeAlpha", "RecordingSkill.tick",
-                                     "MakeAlpha", "RecordingSkill.stop", "OtherSkill.start", "OtherSkill.tick",
-                                     "MakeAlpha", "OtherSkill.stop"));
+  EXPECT_THAT(journal(),
+              ElementsAre("MakeAlpha", "RecordingSkill.start", "RecordingSkill.tick", "MakeAlpha",
+                          "RecordingSkill.tick", "MakeAlpha", "RecordingSkill.stop",
+                          "OtherSkill.start", "OtherSkill.tick", "MakeAlpha", "OtherSkill.stop"));
   // No skill: the motion command is the default, a stop.
   EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().omega, 0.0);
 }
 
 TEST_F(PlayerTest, AThrowingSkillIsStoppedTheRobotStopsAndTheNextCycleRestartsIt) {
-  Player p(registry_, {"p", components({"MakeAlpha"}), {{"RecordingSkill", {{"fail", true, {}}}}},
+  Player p(registry_, {"p",
+                       components({"MakeAlpha"}),
+                       {{"RecordingSkill", {{"fail", true, {}}}}},
                        {"csf.model.SkillSelection"}});
   p.blackboard().get<csf::model::MotionCommand>().v = 2.0;  // a stale command from before
   p.blackboard().get<csf::model::SkillSelection>().skill = "RecordingSkill";
@@ -161,17 +174,22 @@ TEST_F(PlayerTest, AThrowingSkillIsStoppedTheRobotStopsAndTheNextCycleRestartsIt
 }
 
 TEST_F(PlayerTest, SelectingAnUnknownSkillIsReported) {
-  Player p(registry_, {"p", components({"MakeAlpha"}), components({"OtherSkill"}), {"csf.model.SkillSelection"}});
+  Player p(
+      registry_,
+      {"p", components({"MakeAlpha"}), components({"OtherSkill"}), {"csf.model.SkillSelection"}});
   p.blackboard().get<csf::model::SkillSelection>().skill = "Dance";
   const auto report = cycle(p);
   ASSERT_EQ(report.failures.size(), 1u);
-  EXPECT_EQ(report.failures[0].message, "selected skill 'Dance' is not one of this player's skills");
+  EXPECT_EQ(report.failures[0].message,
+            "selected skill 'Dance' is not one of this player's skills");
 }
 
 TEST_F(PlayerTest, SkillsNeedASelectionProvider) {
-  const auto e = construction_error({"p", components({"MakeAlpha"}), components({"OtherSkill"}), {}});
+  const auto e =
+      construction_error({"p", components({"MakeAlpha"}), components({"OtherSkill"}), {}});
   EXPECT_EQ(std::string(e.what()),
-            "player 'p': component '<skills>' requires 'csf.model.SkillSelection', which no component provides");
+            "player 'p': component '<skills>' requires 'csf.model.SkillSelection', which no "
+            "component provides");
 }
 
 }  // namespace

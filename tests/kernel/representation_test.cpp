@@ -1,12 +1,16 @@
 // Representation identity and the blackboard.
+#include <gtest/gtest.h>
 #include <csf/blackboard.hpp>
 #include <csf/model/all.hpp>
-#include <gtest/gtest.h>
 
 namespace {
 
-struct Widget { double a = 1.5; };
-struct Mismatch { double a, b; };
+struct Widget {
+  double a = 1.5;
+};
+struct Mismatch {
+  double a, b;
+};
 
 }  // namespace
 
@@ -21,7 +25,8 @@ TEST(Representation, IdsAreStableAndFoundByName) {
   EXPECT_EQ(csf::find_representation("test.Widget"), id);
   EXPECT_EQ(csf::representation_name(id), "test.Widget");
   EXPECT_EQ(csf::find_representation("test.NoSuchThing"), csf::kNoRepresentation);
-  EXPECT_NE(csf::representation_id<csf::model::WorldModel>(), csf::representation_id<csf::model::MotionCommand>());
+  EXPECT_NE(csf::representation_id<csf::model::WorldModel>(),
+            csf::representation_id<csf::model::MotionCommand>());
 }
 
 TEST(Representation, SameNameWithAnotherLayoutIsRefused) {
@@ -61,7 +66,8 @@ TEST(Blackboard, WriteStampsBelongToACycle) {
 
 TEST(Blackboard, MovesOwnership) {
   csf::Blackboard a;
-  a.put(csf::model::MotionCommand{0.3, 0, 0, csf::model::Kick::strong, csf::model::Flippers::closed});
+  a.put(
+      csf::model::MotionCommand{0.3, 0, 0, csf::model::Kick::strong, csf::model::Flippers::closed});
   csf::Blackboard b = std::move(a);
   EXPECT_DOUBLE_EQ(b.get<csf::model::MotionCommand>().v, 0.3);
   EXPECT_EQ(b.get<csf::model::MotionCommand>().kick, csf::model::Kick::strong);

@@ -1,6 +1,6 @@
 // Scheduling by requires/provides: order, and the three refusals with the components named.
-#include <csf/schedule.hpp>
 #include <gtest/gtest.h>
+#include <csf/schedule.hpp>
 
 #include "kernel/test_components.hpp"
 
@@ -41,10 +41,8 @@ TEST(Schedule, ProvidersRunBeforeTheirReaders) {
 
 TEST(Schedule, IndependentComponentsRunByKindThenDeclarationOrder) {
   const std::vector<ScheduleNode> nodes{
-      {"skill", ComponentKind::skill, {}, {}},
-      {"strategy", ComponentKind::strategy, {}, {}},
-      {"filter2", ComponentKind::filter, {}, {}},
-      {"sensor", ComponentKind::sensor, {}, {}},
+      {"skill", ComponentKind::skill, {}, {}},    {"strategy", ComponentKind::strategy, {}, {}},
+      {"filter2", ComponentKind::filter, {}, {}}, {"sensor", ComponentKind::sensor, {}, {}},
       {"filter1", ComponentKind::filter, {}, {}},
   };
   EXPECT_EQ(csf::build_schedule(nodes), (std::vector<std::size_t>{3, 2, 4, 1, 0}));
@@ -60,7 +58,8 @@ TEST(Schedule, DependenciesOverrideKindOrder) {
 }
 
 TEST(Schedule, ReadingBackWhatOneProvidesIsNoCycle) {
-  const std::vector<ScheduleNode> nodes{{"tracker", ComponentKind::filter, {id<Alpha>()}, {id<Alpha>()}}};
+  const std::vector<ScheduleNode> nodes{
+      {"tracker", ComponentKind::filter, {id<Alpha>()}, {id<Alpha>()}}};
   EXPECT_EQ(csf::build_schedule(nodes), (std::vector<std::size_t>{0}));
 }
 

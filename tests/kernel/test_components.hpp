@@ -13,9 +13,15 @@
 namespace kernel_test {
 
 // Three representations for dependency graphs.
-struct Alpha { int value = 0; };
-struct Beta { int value = 0; };
-struct Gamma { int value = 0; };
+struct Alpha {
+  int value = 0;
+};
+struct Beta {
+  int value = 0;
+};
+struct Gamma {
+  int value = 0;
+};
 
 }  // namespace kernel_test
 
@@ -25,20 +31,19 @@ CSF_REPRESENTATION(kernel_test::Gamma, "test.Gamma");
 
 namespace kernel_test {
 
-
 /// Global journal of ticks, to assert execution order.
 inline std::vector<std::string>& journal() {
   static std::vector<std::string> j;
   return j;
 }
 
-#define KERNEL_TEST_COMPONENT(ClassName, Kind, Body)                              \
-  class ClassName final : public csf::Component {                                 \
-   public:                                                                        \
-    static csf::ComponentSpec describe() {                                        \
-      return csf::ComponentSpec(#ClassName, csf::ComponentKind::Kind) Body;       \
-    }                                                                             \
-    void tick(csf::Context& ctx) override;                                        \
+#define KERNEL_TEST_COMPONENT(ClassName, Kind, Body)                        \
+  class ClassName final : public csf::Component {                           \
+   public:                                                                  \
+    static csf::ComponentSpec describe() {                                  \
+      return csf::ComponentSpec(#ClassName, csf::ComponentKind::Kind) Body; \
+    }                                                                       \
+    void tick(csf::Context& ctx) override;                                  \
   }
 
 // alpha -> beta -> gamma chain.
@@ -65,8 +70,12 @@ inline void BetaToGamma::tick(csf::Context& ctx) {
   journal().push_back("BetaToGamma");
   ctx.write<Gamma>().value = ctx.read<Beta>().value + 1;
 }
-inline void AlsoMakeAlpha::tick(csf::Context& ctx) { ctx.write<Alpha>(); }
-inline void GammaToAlpha::tick(csf::Context& ctx) { ctx.write<Alpha>().value = ctx.read<Gamma>().value; }
+inline void AlsoMakeAlpha::tick(csf::Context& ctx) {
+  ctx.write<Alpha>();
+}
+inline void GammaToAlpha::tick(csf::Context& ctx) {
+  ctx.write<Alpha>().value = ctx.read<Gamma>().value;
+}
 inline void NeedsGamma::tick(csf::Context& ctx) {
   journal().push_back("NeedsGamma:" + std::to_string(ctx.read<Gamma>().value) +
                       (ctx.updated<Gamma>() ? "" : ":stale"));
@@ -75,8 +84,12 @@ inline void Throws::tick(csf::Context&) {
   journal().push_back("Throws");
   throw std::runtime_error("wheel encoder disconnected");
 }
-inline void ReadsUndeclared::tick(csf::Context& ctx) { (void)ctx.read<Gamma>(); }
-inline void WritesUndeclared::tick(csf::Context& ctx) { ctx.write<Alpha>().value = 99; }
+inline void ReadsUndeclared::tick(csf::Context& ctx) {
+  (void)ctx.read<Gamma>();
+}
+inline void WritesUndeclared::tick(csf::Context& ctx) {
+  ctx.write<Alpha>().value = 99;
+}
 
 /// A skill recording start/stop; throws on tick when its `fail` parameter is true.
 class RecordingSkill final : public csf::Skill {

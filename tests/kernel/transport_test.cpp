@@ -435,6 +435,7 @@ TEST(InProcessBus, UnsubscribeStopsDelivery) {
   EXPECT_EQ(stats.sent, 2u);
   EXPECT_EQ(stats.delivered, 1u);
   EXPECT_EQ(stats.lost, 0u);
+  EXPECT_EQ(stats.dropped, 1u);  // published before, due after the unsubscribe
 
   bus.unsubscribe(kB);  // unsubscribing twice is harmless
   harness.listen(kB);   // and subscribing again receives again

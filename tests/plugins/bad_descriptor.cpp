@@ -12,7 +12,8 @@
 #define TEST_TAG CSF_COMPILER_TAG
 #endif
 
-extern "C" __attribute__((visibility("default"))) const csf_plugin_descriptor* csf_plugin_entry(void) {
+extern "C" __attribute__((visibility("default"))) const csf_plugin_descriptor* csf_plugin_entry(
+    void) {
   static const csf_plugin_descriptor descriptor{
       TEST_MAGIC, TEST_ABI, sizeof(csf_plugin_descriptor), TEST_TAG, "bad", "0.0.0", 0, nullptr};
   return &descriptor;

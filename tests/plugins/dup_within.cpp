@@ -5,7 +5,8 @@ namespace {
 class AlsoPoseSource final : public csf::Component {
  public:
   static csf::ComponentSpec describe() {
-    return csf::ComponentSpec("PoseSource", csf::ComponentKind::sensor).provides<csf::model::Pose2D>();
+    return csf::ComponentSpec("PoseSource", csf::ComponentKind::sensor)
+        .provides<csf::model::Pose2D>();
   }
   void tick(csf::Context&) override {}
 };

@@ -25,11 +25,15 @@ class GoToPose final : public csf::Skill {
         .parameter(P::real("target_y", 0.0, "m", "target position, y").range(-10, 10))
         .parameter(P::real("target_theta", 0.0, "rad", "target heading")
                        .range(-std::numbers::pi, std::numbers::pi))
-        .parameter(P::real("k_rho", 0.8, "1/s", "gain on the distance to the target").range(0.01, 10))
-        .parameter(P::real("k_alpha", 2.0, "1/s", "gain on the bearing to the target").range(0.01, 20))
+        .parameter(
+            P::real("k_rho", 0.8, "1/s", "gain on the distance to the target").range(0.01, 10))
+        .parameter(
+            P::real("k_alpha", 2.0, "1/s", "gain on the bearing to the target").range(0.01, 20))
         .parameter(P::real("k_beta", 0.6, "1/s", "gain on the final-heading error").range(0, 10))
-        .parameter(P::real("position_tolerance", 0.05, "m", "distance counted as arrived").range(0.001, 1))
-        .parameter(P::real("angle_tolerance", 0.05, "rad", "heading error counted as arrived").range(0.001, 1))
+        .parameter(
+            P::real("position_tolerance", 0.05, "m", "distance counted as arrived").range(0.001, 1))
+        .parameter(P::real("angle_tolerance", 0.05, "rad", "heading error counted as arrived")
+                       .range(0.001, 1))
         .parameter(P::real("max_speed", 1.0, "m/s", "translational speed limit").range(0.01, 5))
         .parameter(P::real("max_turn_rate", 3.0, "rad/s", "rotational speed limit").range(0.01, 20))
         .parameter(P::boolean("allow_reverse", true, "drive backwards to targets behind the robot"))
@@ -60,7 +64,8 @@ class GoToPose final : public csf::Skill {
     if (rho < position_tolerance_) {
       // Arrived at the position: only the heading is left.
       const double heading_error = normalize_angle(target_.theta - self.theta);
-      if (std::abs(heading_error) > angle_tolerance_) command.omega = clamp_turn(k_alpha_ * heading_error);
+      if (std::abs(heading_error) > angle_tolerance_)
+        command.omega = clamp_turn(k_alpha_ * heading_error);
       return;
     }
     const double bearing = std::atan2(dy, dx);
@@ -71,7 +76,8 @@ class GoToPose final : public csf::Skill {
       direction = -1.0;
       alpha = normalize_angle(alpha + std::numbers::pi);
     }
-    const double beta = normalize_angle(target_.theta - bearing - (direction < 0 ? std::numbers::pi : 0.0));
+    const double beta =
+        normalize_angle(target_.theta - bearing - (direction < 0 ? std::numbers::pi : 0.0));
     // Slow down while the target is far off the heading, so the robot turns before it drives.
     const double alignment = std::max(0.0, std::cos(alpha));
     command.v = direction * std::clamp(k_rho_ * rho * alignment, 0.0, max_speed_);
@@ -79,7 +85,9 @@ class GoToPose final : public csf::Skill {
   }
 
  private:
-  double clamp_turn(double omega) const { return std::clamp(omega, -max_turn_rate_, max_turn_rate_); }
+  double clamp_turn(double omega) const {
+    return std::clamp(omega, -max_turn_rate_, max_turn_rate_);
+  }
 
   csf::model::Pose2D target_;
   double k_rho_ = 0, k_alpha_ = 0, k_beta_ = 0;

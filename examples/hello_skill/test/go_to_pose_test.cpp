@@ -1,9 +1,9 @@
 // Unit tests of the GoToPose skill through the csf test kit: the plugin is loaded from its file,
 // the skill runs on a scripted world whose robot follows the commands (unicycle kinematics).
+#include <gtest/gtest.h>
 #include <csf/model/motion.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/testing/harness.hpp>
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -92,8 +92,11 @@ TEST(GoToPose, BacksUpToATargetBehindWhenAllowed) {
 TEST(GoToPose, ReachesTargetPoseWithinTolerance) {
   const double target_theta = std::numbers::pi / 2;
   ComponentHarness skill(plugin().registry(), "GoToPose",
-                         {{"target_x", 2.0}, {"target_y", 1.0}, {"target_theta", target_theta},
-                          {"position_tolerance", 0.05}, {"angle_tolerance", 0.05}});
+                         {{"target_x", 2.0},
+                          {"target_y", 1.0},
+                          {"target_theta", target_theta},
+                          {"position_tolerance", 0.05},
+                          {"angle_tolerance", 0.05}});
   const Pose2D end = drive(skill, {-1.0, -1.0, 0.0}, 600);
   EXPECT_LT(std::hypot(end.x - 2.0, end.y - 1.0), 0.05);
   EXPECT_LT(std::abs(csf::model::normalize_angle(end.theta - target_theta)), 0.05);
@@ -103,9 +106,9 @@ TEST(GoToPose, ReachesTargetPoseWithinTolerance) {
 }
 
 TEST(GoToPose, StaysWithinSpeedLimits) {
-  ComponentHarness skill(plugin().registry(), "GoToPose",
-                         {{"target_x", 4.0}, {"target_y", -3.0}, {"max_speed", 0.3},
-                          {"max_turn_rate", 0.5}});
+  ComponentHarness skill(
+      plugin().registry(), "GoToPose",
+      {{"target_x", 4.0}, {"target_y", -3.0}, {"max_speed", 0.3}, {"max_turn_rate", 0.5}});
   skill.put(world_at({0.0, 0.0, 3.0}));
   for (int i = 0; i < 5; ++i) {
     skill.tick();
@@ -125,7 +128,8 @@ TEST(GoToPose, RejectsParametersOutOfRangeOrOfTheWrongType) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find("[0.01, 10]"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(ComponentHarness(plugin().registry(), "GoToPose", {{"allow_reverse", 1.0}}), csf::Error);
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "GoToPose", {{"allow_reverse", 1.0}}),
+               csf::Error);
   EXPECT_THROW(ComponentHarness(plugin().registry(), "GoToPose", {{"k_roh", 1.0}}), csf::Error);
 }
 

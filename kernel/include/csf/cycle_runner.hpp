@@ -16,7 +16,7 @@ inline constexpr Duration kDefaultCyclePeriod = std::chrono::milliseconds(100);
 
 struct RunStats {
   std::uint64_t cycles = 0;
-  std::uint64_t failures = 0;  // component failures over all players and cycles
+  std::uint64_t failures = 0;     // component failures over all players and cycles
   std::uint64_t late_cycles = 0;  // wall clock only: started more than one period late
 };
 
@@ -32,7 +32,9 @@ class CSF_API CycleRunner {
   void before_cycle(std::function<void(TimePoint)> hook) { before_.push_back(std::move(hook)); }
 
   RunStats run_cycles(std::uint64_t count);
-  RunStats run_for(Duration duration) { return run_cycles(static_cast<std::uint64_t>(duration / period_)); }
+  RunStats run_for(Duration duration) {
+    return run_cycles(static_cast<std::uint64_t>(duration / period_));
+  }
   Duration period() const { return period_; }
   std::uint64_t cycles_run() const { return next_cycle_; }
 

@@ -34,7 +34,7 @@ struct CSF_API ParameterSpec {
   std::string name;
   ParameterType type = ParameterType::real;
   ParameterValue default_value = 0.0;
-  std::string unit;         // for reals: "m", "m/s", "rad", "1/s", ... ; empty = dimensionless
+  std::string unit;  // for reals: "m", "m/s", "rad", "1/s", ... ; empty = dimensionless
   std::string description;
   std::optional<double> min;  // inclusive, for integer and real
   std::optional<double> max;
@@ -46,8 +46,7 @@ struct CSF_API ParameterSpec {
                                std::string description);
   static ParameterSpec real(std::string name, double default_value, std::string unit,
                             std::string description);
-  static ParameterSpec string(std::string name, std::string default_value,
-                              std::string description);
+  static ParameterSpec string(std::string name, std::string default_value, std::string description);
   static ParameterSpec enumeration(std::string name, std::string default_value,
                                    std::vector<std::string> choices, std::string description);
   ParameterSpec& range(std::optional<double> lo, std::optional<double> hi);

@@ -19,8 +19,8 @@
 namespace csf {
 
 struct ComponentConfig {
-  std::string type;                     // registered component name
-  std::vector<RawParameter> parameters; // validated against the type's declaration
+  std::string type;                      // registered component name
+  std::vector<RawParameter> parameters;  // validated against the type's declaration
 };
 
 struct PlayerSetup {

@@ -74,27 +74,27 @@ typedef const csf_plugin_descriptor* (*csf_plugin_entry_fn)(void);
 
 #define CSF_PLUGIN_ENTRY_SYMBOL "csf_plugin_entry"
 
-#define CSF_PLUGIN(Name, Version)                                                          \
-  extern "C" __attribute__((visibility("default"))) const csf_plugin_descriptor*          \
-  csf_plugin_entry(void) {                                                                 \
-    static const csf_plugin_descriptor descriptor{                                         \
-        CSF_PLUGIN_MAGIC,                                                                  \
-        CSF_ABI_VERSION,                                                                   \
-        sizeof(csf_plugin_descriptor),                                                     \
-        CSF_COMPILER_TAG,                                                                  \
-        Name,                                                                              \
-        Version,                                                                           \
-        ::csf::detail::local_component_factories().size(),                                 \
-        ::csf::detail::local_component_factories().data()};                                \
-    return &descriptor;                                                                    \
-  }                                                                                        \
+#define CSF_PLUGIN(Name, Version)                                                                  \
+  extern "C" __attribute__((visibility("default"))) const csf_plugin_descriptor* csf_plugin_entry( \
+      void) {                                                                                      \
+    static const csf_plugin_descriptor descriptor{                                                 \
+        CSF_PLUGIN_MAGIC,                                                                          \
+        CSF_ABI_VERSION,                                                                           \
+        sizeof(csf_plugin_descriptor),                                                             \
+        CSF_COMPILER_TAG,                                                                          \
+        Name,                                                                                      \
+        Version,                                                                                   \
+        ::csf::detail::local_component_factories().size(),                                         \
+        ::csf::detail::local_component_factories().data()};                                        \
+    return &descriptor;                                                                            \
+  }                                                                                                \
   static_assert(true, "CSF_PLUGIN needs a semicolon")
 
 #define CSF_COMPONENT_CONCAT_IMPL(a, b) a##b
 #define CSF_COMPONENT_CONCAT(a, b) CSF_COMPONENT_CONCAT_IMPL(a, b)
-#define CSF_COMPONENT(Type)                                                                \
-  namespace {                                                                              \
-  const ::csf::detail::ComponentRegistration<Type> CSF_COMPONENT_CONCAT(                   \
-      csf_component_registration_, __LINE__){};                                            \
-  }                                                                                        \
+#define CSF_COMPONENT(Type)                                              \
+  namespace {                                                            \
+  const ::csf::detail::ComponentRegistration<Type> CSF_COMPONENT_CONCAT( \
+      csf_component_registration_, __LINE__){};                          \
+  }                                                                      \
   static_assert(true, "CSF_COMPONENT needs a semicolon")

@@ -27,7 +27,8 @@ class CSF_API SharedLibrary {
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  SharedLibrary(std::filesystem::path path, void* handle) : path_(std::move(path)), handle_(handle) {}
+  SharedLibrary(std::filesystem::path path, void* handle)
+      : path_(std::move(path)), handle_(handle) {}
   std::filesystem::path path_;
   void* handle_;
 };

@@ -56,7 +56,8 @@ class CSF_API ComponentRegistry {
 
   /// Instantiates and configures a component; parameters are validated first (csf::Error with
   /// every problem). A component whose configure() throws is reported the same way.
-  ComponentInstance instantiate(const std::string& name, const std::vector<RawParameter>& raw) const;
+  ComponentInstance instantiate(const std::string& name,
+                                const std::vector<RawParameter>& raw) const;
 
  private:
   std::string add_type(ComponentType type);  // returns an error message or ""

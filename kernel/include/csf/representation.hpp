@@ -40,8 +40,7 @@ const RepresentationOps* representation_ops() {
   static_assert(std::is_default_constructible_v<T> && std::is_copy_assignable_v<T>,
                 "a representation must be default-constructible and copyable");
   static const RepresentationOps ops{
-      []() -> void* { return new T(); },
-      [](void* p) { delete static_cast<T*>(p); },
+      []() -> void* { return new T(); }, [](void* p) { delete static_cast<T*>(p); },
       [](void* dst, const void* src) { *static_cast<T*>(dst) = *static_cast<const T*>(src); },
       sizeof(T), alignof(T)};
   return &ops;
@@ -80,8 +79,8 @@ struct RepresentationRef {
 
 }  // namespace csf
 
-#define CSF_REPRESENTATION(Type, Name)                  \
-  template <>                                           \
-  struct csf::RepresentationTraits<Type> {              \
-    static constexpr std::string_view name = Name;      \
+#define CSF_REPRESENTATION(Type, Name)             \
+  template <>                                      \
+  struct csf::RepresentationTraits<Type> {         \
+    static constexpr std::string_view name = Name; \
   }

@@ -20,7 +20,8 @@ struct ScheduleNode {
 /// that leaves a choice, sensors before filters before strategy before other before skills, then
 /// declaration order. `external` are representations the host writes (no provider needed).
 /// Throws csf::Error:
-///  - schedule_missing_provider: "component 'B' requires 'csf.model.X', which no component provides"
+///  - schedule_missing_provider: "component 'B' requires 'csf.model.X', which no component
+///  provides"
 ///  - schedule_duplicate_provider: "'csf.model.X' is provided by both 'A' and 'B'"
 ///  - schedule_cycle: "cycle: 'A' -> csf.model.X -> 'B' -> csf.model.Y -> 'A'"
 /// A missing or duplicate provider is reported for every representation at once (one per line).

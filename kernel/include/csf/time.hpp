@@ -20,7 +20,11 @@ struct KernelTime {
 using TimePoint = KernelTime::time_point;
 
 /// Seconds as double, for physics and filters.
-constexpr double seconds(Duration d) { return std::chrono::duration<double>(d).count(); }
-constexpr double seconds(TimePoint t) { return seconds(t.time_since_epoch()); }
+constexpr double seconds(Duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+constexpr double seconds(TimePoint t) {
+  return seconds(t.time_since_epoch());
+}
 
 }  // namespace csf

@@ -2,11 +2,10 @@
 // Team messages: one interface to publish and subscribe, whatever carries them. The in-process
 // bus (InProcessBus) models each link's latency, jitter and loss from a seed, for simulated
 // matches; a networked transport implements the same interface on robots.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <memory>
-#include <vector>
 
 #include "csf/export.hpp"
 #include "csf/model/team_message.hpp"
@@ -58,18 +57,21 @@ struct LinkModel {
   double loss = 0.0;                                 // probability a message is dropped, [0, 1]
 };
 
+/// Counts of one directed link. sent = lost + delivered + dropped + still in flight.
 struct LinkStatistics {
   std::uint64_t sent = 0;
-  std::uint64_t lost = 0;
+  std::uint64_t lost = 0;  // by the channel model
   std::uint64_t delivered = 0;
-  double latency_sum_s = 0.0;     // over delivered messages
+  std::uint64_t dropped = 0;   // arrived after the receiver unsubscribed
+  double latency_sum_s = 0.0;  // model delay (arrival − send time) over delivered messages
   double latency_sq_sum_s2 = 0.0;
 };
 
-/// The in-process bus. The delay of a message is latency + jitter·N(0,1), cut at zero; a message
-/// is lost with probability `loss`. Each link draws from its own generator seeded from (seed,
-/// sender, receiver), so a link's fate does not depend on the traffic of other links, and the
-/// same seed gives the same deliveries.
+/// The in-process bus, for one thread: handlers run inside deliver(). The delay of a message is
+/// latency + jitter·N(0,1), cut at zero; a message is lost with probability `loss`. Each link draws
+/// from its own generator seeded from (seed, sender, receiver), so a link's fate does not depend on
+/// the traffic of other links, and the same seed gives the same deliveries (with one standard
+/// library: the distributions are implementation-defined, so libstdc++ and libc++ builds differ).
 class CSF_API InProcessBus final : public TeamTransport {
  public:
   explicit InProcessBus(std::uint64_t seed, LinkModel default_link = {});

@@ -53,8 +53,8 @@ void ComponentHarness::require_declared(RepresentationId id) const {
 
 Skill& ComponentHarness::skill() {
   if (spec().kind() != ComponentKind::skill) {
-    throw Error(ErrorCode::config_invalid,
-                fmt::format("component '{}' is a {}, not a skill", spec().name(), to_string(spec().kind())));
+    throw Error(ErrorCode::config_invalid, fmt::format("component '{}' is a {}, not a skill",
+                                                       spec().name(), to_string(spec().kind())));
   }
   return static_cast<Skill&>(*instance_.object);
 }

@@ -13,13 +13,13 @@ namespace csf::model {
 enum class Role : std::uint8_t { none, active, strategic, support, goalkeeper };
 inline constexpr std::size_t kRoleCount = 5;
 constexpr std::string_view to_string(Role r) {
-  constexpr std::array<std::string_view, kRoleCount> names{"none", "active", "strategic",
-                                                           "support", "goalkeeper"};
+  constexpr std::array<std::string_view, kRoleCount> names{"none", "active", "strategic", "support",
+                                                           "goalkeeper"};
   return names[static_cast<std::size_t>(r)];
 }
 
 struct RoleState {
-  TimePoint since{};                      // when the current role was taken
+  TimePoint since{};  // when the current role was taken
   Role role = Role::none;
   std::array<double, kRoleCount> utility{};         // this player's utility for each role
   std::array<Pose2D, kRoleCount> preferred_pose{};  // from the role's potential field

@@ -13,11 +13,11 @@ namespace csf::model {
 /// angle_min + i * angle_increment in the sensor frame; a range of 0 means no echo.
 struct LaserScan {
   TimePoint stamp{};
-  Pose2D mount;                  // sensor pose in the robot frame
-  double angle_min = -std::numbers::pi / 2;  // rad
+  Pose2D mount;                                     // sensor pose in the robot frame
+  double angle_min = -std::numbers::pi / 2;         // rad
   double angle_increment = std::numbers::pi / 360;  // rad
-  double max_range = 8.0;        // m
-  std::vector<float> ranges;     // m
+  double max_range = 8.0;                           // m
+  std::vector<float> ranges;                        // m
 };
 
 /// The ball as the vision pipeline reports it, relative to the robot: heading accurate, range
@@ -25,9 +25,9 @@ struct LaserScan {
 struct BallPercept {
   TimePoint stamp{};
   bool seen = false;
-  double heading = 0.0;         // rad, robot frame
-  double range = 0.0;           // m
-  double range_variance = 0.0;  // m²
+  double heading = 0.0;           // rad, robot frame
+  double range = 0.0;             // m
+  double range_variance = 0.0;    // m²
   double heading_variance = 0.0;  // rad²
 };
 

@@ -9,7 +9,7 @@
 
 namespace csf::model {
 
-using TrackState = Eigen::Matrix<double, 5, 1>;       // x [m], y [m], θ [rad], v [m/s], ω [rad/s]
+using TrackState = Eigen::Matrix<double, 5, 1>;  // x [m], y [m], θ [rad], v [m/s], ω [rad/s]
 using TrackCovariance = Eigen::Matrix<double, 5, 5>;
 
 enum class ObjectIdentity : std::uint8_t { unknown, teammate, opponent, self, ball };

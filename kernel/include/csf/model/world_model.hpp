@@ -22,9 +22,9 @@ struct PlayerEstimate {
 
 struct WorldModel {
   TimePoint stamp{};
-  TrackedObject self;                  // own pose and velocity (identity self)
+  TrackedObject self;  // own pose and velocity (identity self)
   bool localized = false;
-  std::optional<BallEstimate> ball;    // nullopt: ball position unknown
+  std::optional<BallEstimate> ball;  // nullopt: ball position unknown
   std::vector<PlayerEstimate> teammates;
   std::vector<PlayerEstimate> opponents;
 };

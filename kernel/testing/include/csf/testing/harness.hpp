@@ -45,7 +45,8 @@ class ComponentHarness {
  public:
   /// Instantiates and configures; parameters are validated exactly as in a match (csf::Error).
   ComponentHarness(const ComponentRegistry& registry, const std::string& component,
-                   const ParameterList& parameters = {}, Duration period = std::chrono::milliseconds(100));
+                   const ParameterList& parameters = {},
+                   Duration period = std::chrono::milliseconds(100));
   ~ComponentHarness();
 
   /// Sets a representation the component requires (or provides, to seed last cycle's value).
