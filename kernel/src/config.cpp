@@ -349,6 +349,8 @@ std::vector<ConfigProblem> check_config(const KernelConfig& config,
   return problems;
 }
 
+void apply_logging(const KernelConfig& config) { log::set_level(log::parse_level(config.log_level)); }
+
 std::string format_problem(const ConfigProblem& problem) {
   const std::string where = to_string(problem.where);
   return fmt::format("{}{}error: {}", where, where.empty() ? "" : ": ", problem.message);

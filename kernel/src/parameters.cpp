@@ -226,7 +226,7 @@ Parameters Parameters::validate(const std::string& component,
     }
     if (!seen.insert(r.name).second) {
       problems.push_back({fmt::format("{}: parameter '{}' is set twice", component, r.name),
-                          r.where, ErrorCode::parameter_unknown});
+                          r.where, ErrorCode::config_invalid});
       continue;
     }
     std::string problem;

@@ -145,7 +145,10 @@ CycleReport Player::run_cycle(TimePoint now, Duration period) {
     }
     Unit& u = units_[i];
     u.context->set_time(now, period, cycle_);
-    guarded(report, name_, u.spec().name(), [&] { u.instance.object->tick(*u.context); });
+    if (!guarded(report, name_, u.spec().name(), [&] { u.instance.object->tick(*u.context); })) {
+      // Its outputs may be half-written: readers must not take them for this cycle's.
+      for (const auto& r : u.spec().provided()) blackboard_.clear_stamp(r.id);
+    }
   }
   ++cycle_;
   // What the host writes between cycles counts as written in the next one.
@@ -188,10 +191,10 @@ void Player::run_skill_stage(CycleReport& report, TimePoint now, Duration period
     active_skill_ = kNone;
     guarded(report, name_, skills_[old].spec().name(), [&] { skill(old).stop(context(old)); });
   }
-  if (next == kNone) {
-    reset_skill_outputs();
-    return;
-  }
+  // Every cycle starts from the defaults (a stopped robot, no kick): a skill sets what it wants,
+  // and nothing another skill set earlier, or this one set last cycle, is repeated by accident.
+  reset_skill_outputs();
+  if (next == kNone) return;
   const std::string& name = skills_[next].spec().name();
   if (active_skill_ != next) {
     if (!guarded(report, name_, name, [&] { skill(next).start(context(next)); })) {

@@ -1,5 +1,7 @@
 #include "csf/plugin_loader.hpp"
 
+#include "component_checks.hpp"
+
 #include <fmt/format.h>
 
 #include <cstring>
@@ -21,19 +23,27 @@ namespace {
   throw Error(code, fmt::format("{}: {}", file.string(), why));
 }
 
-// A declaration that contradicts itself is the plugin author's bug; say which parameter.
-void check_parameter_defaults(const std::filesystem::path& file, const ComponentSpec& spec) {
+}  // namespace
+
+namespace detail {
+
+std::string check_declaration(const ComponentSpec& spec, bool is_skill) {
+  if (spec.name().empty()) return "a component has no name";
+  if ((spec.kind() == ComponentKind::skill) != is_skill) {
+    return fmt::format("component '{}' {}", spec.name(),
+                       is_skill ? "derives from csf::Skill but declares another kind"
+                                : "declares kind skill but does not derive from csf::Skill");
+  }
+  // A declaration that contradicts itself is the author's bug; say which parameter.
   std::vector<RawParameter> defaults;
   for (const auto& p : spec.parameters()) defaults.push_back({p.name, p.default_value, {}});
   std::vector<ParameterProblem> problems;
   Parameters::validate(spec.name(), spec.parameters(), defaults, problems);
-  if (!problems.empty()) {
-    refuse(file, ErrorCode::plugin_bad_descriptor,
-           "invalid default value: " + problems.front().message);
-  }
+  if (!problems.empty()) return "invalid default value: " + problems.front().message;
+  return {};
 }
 
-}  // namespace
+}  // namespace detail
 
 LoadedPlugin load_plugin(const std::filesystem::path& file) {
   auto library = SharedLibrary::open(file);
@@ -100,14 +110,10 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
       refuse(file, ErrorCode::duplicate_component,
              fmt::format("component name '{}' is registered twice in this plugin", name));
     }
-    if ((type.spec.kind() == ComponentKind::skill) != factory->is_skill) {
-      refuse(file, ErrorCode::plugin_bad_descriptor,
-             fmt::format("component '{}' {}", name,
-                         factory->is_skill
-                             ? "derives from csf::Skill but declares another kind"
-                             : "declares kind skill but does not derive from csf::Skill"));
+    if (const std::string problem = detail::check_declaration(type.spec, factory->is_skill);
+        !problem.empty()) {
+      refuse(file, ErrorCode::plugin_bad_descriptor, problem);
     }
-    check_parameter_defaults(file, type.spec);
     type.factory = factory;
     type.library = library;
     type.plugin_name = plugin.name;

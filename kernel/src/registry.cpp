@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "component_checks.hpp"
 #include "csf/log.hpp"
 #include "suggest.hpp"
 
@@ -27,12 +28,16 @@ std::string ComponentRegistry::add_type(ComponentType type) {
 
 std::vector<PluginError> ComponentRegistry::add(const LoadedPlugin& plugin) {
   std::vector<PluginError> errors;
+  LoadedPlugin accepted = plugin;  // lists only what was registered from it
+  accepted.components.clear();
   for (const auto& type : plugin.components) {
     if (auto error = add_type(type); !error.empty()) {
       errors.push_back({plugin.file, ErrorCode::duplicate_component, error});
+    } else {
+      accepted.components.push_back(type);
     }
   }
-  plugins_.push_back(plugin);
+  plugins_.push_back(std::move(accepted));
   return errors;
 }
 
@@ -57,6 +62,10 @@ std::vector<PluginError> ComponentRegistry::load_all(
 void ComponentRegistry::add_builtin(const ComponentFactory& factory, std::string origin) {
   ComponentType type;
   type.spec = factory.describe();
+  if (const std::string problem = detail::check_declaration(type.spec, factory.is_skill);
+      !problem.empty()) {
+    throw Error(ErrorCode::plugin_bad_descriptor, origin + ": " + problem);
+  }
   type.factory = &factory;
   type.plugin_name = std::move(origin);
   type.plugin_version = "builtin";

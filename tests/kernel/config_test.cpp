@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <csf/config.hpp>
+#include <csf/log.hpp>
 
 #include "kernel/test_components.hpp"
 
@@ -157,6 +158,15 @@ components = ["MakeAlpa"]
   EXPECT_EQ(
       m[3],
       "team.toml:10:1: error: player 'c': unknown component 'MakeAlpa'; did you mean 'MakeAlpha'?");
+}
+
+TEST(Config, LoggingLevelIsAppliedToTheCsfLogger) {
+  const auto parsed = parse("[logging]\nlevel = \"error\"\n");
+  ASSERT_TRUE(parsed.ok());
+  const auto before = csf::log::get().level();
+  csf::apply_logging(parsed.config);
+  EXPECT_EQ(csf::log::get().level(), spdlog::level::err);
+  csf::log::set_level(before);
 }
 
 TEST(Config, AMissingFileIsAnIoError) {

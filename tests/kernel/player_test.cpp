@@ -184,6 +184,50 @@ TEST_F(PlayerTest, SelectingAnUnknownSkillIsReported) {
             "selected skill 'Dance' is not one of this player's skills");
 }
 
+TEST_F(PlayerTest, AFailedComponentsWritesDoNotCountAsUpdated) {
+  // Throws writes nothing here, but a half-written output must not look fresh either: after a
+  // failure its provided representations are not "updated" for readers.
+  Player p(registry_, {"p", components({"MakeAlpha", "WatchBeta", "Throws"}), {}, {}});
+  p.blackboard().put(kernel_test::Beta{7});  // written between cycles: would count as this cycle's
+  cycle(p);
+  EXPECT_THAT(journal(), ElementsAre("MakeAlpha", "Throws", "WatchBeta:7:stale"));
+}
+
+TEST_F(PlayerTest, SkillOutputsStartFromDefaultsEveryCycle) {
+  Player p(registry_, {"p", components({"MakeAlpha"}), components({"RecordingSkill", "OtherSkill"}),
+                       {"csf.model.SkillSelection"}});
+  auto& selection = p.blackboard().get<csf::model::SkillSelection>();
+  selection.skill = "OtherSkill";  // sets omega only
+  cycle(p);
+  EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().omega, 1.0);
+  selection.skill = "RecordingSkill";  // sets v only: omega must not linger
+  cycle(p);
+  EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().v, 0.5);
+  EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().omega, 0.0);
+}
+
+TEST_F(PlayerTest, KernelRepresentationsCanBeInputsBeforeAnyComponentNamesThem) {
+  Player p(registry_, {"p", components({"MakeAlpha"}), {}, {"csf.model.TeamInbox"}});
+  EXPECT_TRUE(cycle(p).ok());
+}
+
+TEST_F(PlayerTest, InProcessRegistrationRefusesContradictoryDeclarations) {
+  csf::ComponentRegistry r;
+  try {
+    r.add_builtin<kernel_test::SkillKindButNoSkill>("mock");
+    FAIL();
+  } catch (const csf::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "mock: component 'SkillKindButNoSkill' declares kind skill but does not derive from csf::Skill");
+  }
+  try {
+    r.add_builtin<kernel_test::DefaultOutOfRange>("mock");
+    FAIL();
+  } catch (const csf::Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("invalid default value: DefaultOutOfRange: parameter 'gain' = 5"));
+  }
+}
+
 TEST_F(PlayerTest, SkillsNeedASelectionProvider) {
   const auto e =
       construction_error({"p", components({"MakeAlpha"}), components({"OtherSkill"}), {}});

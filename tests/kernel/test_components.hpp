@@ -54,6 +54,7 @@ KERNEL_TEST_COMPONENT(BetaToGamma, strategy, .requires_<Beta>().provides<Gamma>(
 KERNEL_TEST_COMPONENT(AlsoMakeAlpha, sensor, .provides<Alpha>());
 KERNEL_TEST_COMPONENT(GammaToAlpha, filter, .requires_<Gamma>().provides<Alpha>());
 KERNEL_TEST_COMPONENT(NeedsGamma, other, .requires_<Gamma>());
+KERNEL_TEST_COMPONENT(WatchBeta, other, .requires_<Beta>());
 KERNEL_TEST_COMPONENT(Throws, filter, .requires_<Alpha>().provides<Beta>());
 KERNEL_TEST_COMPONENT(ReadsUndeclared, filter, .requires_<Alpha>().provides<Beta>());
 KERNEL_TEST_COMPONENT(WritesUndeclared, filter, .requires_<Alpha>().provides<Beta>());
@@ -79,6 +80,10 @@ inline void GammaToAlpha::tick(csf::Context& ctx) {
 inline void NeedsGamma::tick(csf::Context& ctx) {
   journal().push_back("NeedsGamma:" + std::to_string(ctx.read<Gamma>().value) +
                       (ctx.updated<Gamma>() ? "" : ":stale"));
+}
+inline void WatchBeta::tick(csf::Context& ctx) {
+  journal().push_back("WatchBeta:" + std::to_string(ctx.read<Beta>().value) +
+                      (ctx.updated<Beta>() ? "" : ":stale"));
 }
 inline void Throws::tick(csf::Context&) {
   journal().push_back("Throws");
@@ -140,11 +145,31 @@ inline void register_all(csf::ComponentRegistry& r) {
   r.add_builtin<AlsoMakeAlpha>("kernel_test");
   r.add_builtin<GammaToAlpha>("kernel_test");
   r.add_builtin<NeedsGamma>("kernel_test");
+  r.add_builtin<WatchBeta>("kernel_test");
   r.add_builtin<Throws>("kernel_test");
   r.add_builtin<ReadsUndeclared>("kernel_test");
   r.add_builtin<WritesUndeclared>("kernel_test");
   r.add_builtin<RecordingSkill>("kernel_test");
   r.add_builtin<OtherSkill>("kernel_test");
 }
+
+}  // namespace kernel_test
+
+namespace kernel_test {
+
+/// Declarations that contradict themselves, refused by in-process registration as by the loader.
+class SkillKindButNoSkill final : public csf::Component {
+ public:
+  static csf::ComponentSpec describe() { return csf::ComponentSpec("SkillKindButNoSkill", csf::ComponentKind::skill); }
+  void tick(csf::Context&) override {}
+};
+class DefaultOutOfRange final : public csf::Component {
+ public:
+  static csf::ComponentSpec describe() {
+    return csf::ComponentSpec("DefaultOutOfRange", csf::ComponentKind::filter)
+        .parameter(csf::ParameterSpec::real("gain", 5.0, "", "gain").range(0, 1));
+  }
+  void tick(csf::Context&) override {}
+};
 
 }  // namespace kernel_test

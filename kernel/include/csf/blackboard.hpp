@@ -49,6 +49,10 @@ class CSF_API Blackboard {
 
   /// Write stamps: the cycle in which a representation was last written successfully.
   void mark_written(RepresentationId id) { slots_[id].written_cycle = cycle_; }
+  /// Forgets that a representation was written this cycle (its writer failed).
+  void clear_stamp(RepresentationId id) {
+    if (id < slots_.size()) slots_[id].written_cycle = static_cast<std::uint64_t>(-1);
+  }
   bool written_this_cycle(RepresentationId id) const {
     return has(id) && slots_[id].written_cycle == cycle_;
   }

@@ -100,8 +100,9 @@ class CSF_API Context {
     blackboard_->mark_written(id);
     return *static_cast<T*>(blackboard_->get(id));
   }
-  /// Whether a required representation was written in this cycle (its provider ran and did not
-  /// fail); lets a filter tell fresh data from last cycle's.
+  /// Whether a required representation was written in this cycle: by its provider, which did
+  /// not fail (the player forgets the writes of a component that throws), or by the host
+  /// between the last cycle and this one. Lets a filter tell fresh data from last cycle's.
   template <class T>
   bool updated() const {
     const RepresentationId id = representation_id<T>();

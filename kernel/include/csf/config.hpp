@@ -61,6 +61,10 @@ CSF_API ParsedConfig parse_config_string(std::string_view text, const std::strin
 CSF_API std::vector<ConfigProblem> check_config(const KernelConfig& config,
                                                 const ComponentRegistry& registry);
 
+/// Applies the configuration's [logging] level to the csf logger (a command's --log-level, given
+/// explicitly, is applied after this and wins).
+CSF_API void apply_logging(const KernelConfig& config);
+
 /// "file:line:col: error: message".
 CSF_API std::string format_problem(const ConfigProblem& problem);
 

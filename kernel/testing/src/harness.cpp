@@ -8,7 +8,7 @@ namespace csf::testing {
 
 std::vector<RawParameter> to_raw(const ParameterList& parameters) {
   std::vector<RawParameter> raw;
-  for (const auto& [name, value] : parameters) raw.push_back({name, value, {"test", 0, 0}});
+  for (const auto& [name, value] : parameters) raw.push_back({name, value, {}});
   return raw;
 }
 
@@ -72,9 +72,10 @@ void ComponentHarness::stop() {
 }
 
 void ComponentHarness::tick() {
+  // As in a player: what put() wrote since the last tick counts as written in this cycle
+  // (Context::updated<T>() sees it), but not as provided by the component.
   provided_last_tick_.clear();
-  // A fresh cycle number: what put() wrote earlier does not count as written by the component.
-  blackboard_.begin_cycle(2 * cycle_ + 1);
+  for (const auto& r : spec().provided()) blackboard_.clear_stamp(r.id);
   if (spec().kind() == ComponentKind::skill && !started_) start();
   context_->set_time(clock_.now(), period_, cycle_);
   instance_.object->tick(*context_);
@@ -82,7 +83,7 @@ void ComponentHarness::tick() {
     if (blackboard_.written_this_cycle(r.id)) provided_last_tick_.push_back(r.id);
   }
   ++cycle_;
-  blackboard_.begin_cycle(2 * cycle_);  // put() between ticks stamps this one
+  blackboard_.begin_cycle(cycle_);
   clock_.advance(period_);
 }
 
