@@ -33,6 +33,7 @@ if(CSF_BUILD_TESTS)
 endif()
 
 add_subdirectory(kernel)
+add_subdirectory(dsl)
 add_subdirectory(apps)
 
 if(CSF_BUILD_EXAMPLES)

@@ -19,6 +19,7 @@ add_library(csf_kernel SHARED
   src/transport.cpp
   src/in_process_bus.cpp
   src/suggest.cpp
+  src/features.cpp
   src/model_registration.cpp
 )
 add_library(csf::kernel ALIAS csf_kernel)

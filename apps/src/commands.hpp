@@ -23,4 +23,32 @@ struct ConfigCheckOptions {
 };
 int config_check_command(const ConfigCheckOptions& options);
 
+struct LintOptions {
+  std::vector<std::filesystem::path> files;
+  std::vector<std::filesystem::path> plugin_dirs;  // --plugins: check skills against these
+  bool werror = false;
+  OutputFormat format = OutputFormat::text;
+};
+int lint_command(const LintOptions& options);
+
+struct EbnEvalOptions {
+  std::filesystem::path file;
+  std::filesystem::path state;
+  bool trace = false;
+  int decisions = 1;
+};
+int ebn_eval_command(const EbnEvalOptions& options);
+
+struct FmtOptions {
+  std::vector<std::filesystem::path> files;
+  bool check = false;  // report files that are not formatted, change nothing
+};
+int fmt_command(const FmtOptions& options);
+
+struct GraphOptions {
+  std::filesystem::path file;
+  std::filesystem::path output;  // empty: stdout
+};
+int graph_command(const GraphOptions& options);
+
 }  // namespace csf::app

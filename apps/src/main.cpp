@@ -54,6 +54,33 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
 
+  csf::app::LintOptions lint;
+  std::string lint_format = "gcc";
+  auto* lint_cmd = app.add_subcommand("lint", "Check behavior-network files (.ebn): syntax, names, types and "
+                                              "units, ranges, link-graph warnings");
+  lint_cmd->add_option("FILE", lint.files, "Network files")->required();
+  lint_cmd->add_option("--format", lint_format, "Diagnostics as gcc-style lines or a JSON array")
+      ->check(CLI::IsMember({"gcc", "json"}))
+      ->capture_default_str();
+  lint_cmd->add_flag("--werror", lint.werror, "Treat warnings as errors");
+  lint_cmd->add_option("--plugins", lint.plugin_dirs,
+                       "Plugin directory or file (repeatable): check skills and their parameters against "
+                       "what the plugins declare (E007)");
+
+  auto* ebn_cmd = app.add_subcommand("ebn", "Work with behavior networks");
+  ebn_cmd->require_subcommand(1);
+  csf::app::EbnEvalOptions eval;
+  auto* eval_cmd = ebn_cmd->add_subcommand("eval", "Run decisions of a network on a state, without a robot; "
+                                                   "prints the result as JSON");
+  eval_cmd->add_option("FILE", eval.file, "Network file")->required();
+  eval_cmd->add_option("--state", eval.state,
+                       "JSON file: {\"propositions\": {name: value}, \"features\": {name: value}}")
+      ->required();
+  eval_cmd->add_flag("--trace", eval.trace, "Add every iteration of the last decision");
+  eval_cmd->add_option("--decisions", eval.decisions, "Number of decisions to run on the state")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +99,11 @@ int main(int argc, char** argv) {
     plugins.format = to_format(plugins_format);
     return csf::app::plugins_command(plugins);
   }
+  if (lint_cmd->parsed()) {
+    lint.format = lint_format == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
+    return csf::app::lint_command(lint);
+  }
+  if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
   if (check_cmd->parsed()) {
     check.format = to_format(check_format);
     return csf::app::config_check_command(check);

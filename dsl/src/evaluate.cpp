@@ -70,7 +70,9 @@ double run(const Proposition& p, std::span<const double> truth, std::span<const 
     const double* x = stack.data() + top;  // the operands, in push order
     double result = 0.0;
     switch (in.op) {
-      case OpCode::constant: result = in.value; break;
+      case OpCode::constant:
+        result = in.value;
+        break;
       case OpCode::feature:
         if (in.operand >= features.size()) bad_program(p, "feature index out of range");
         result = features[in.operand];
@@ -79,22 +81,52 @@ double run(const Proposition& p, std::span<const double> truth, std::span<const 
         if (in.operand >= truth.size()) bad_program(p, "proposition index out of range");
         result = truth[in.operand];
         break;
-      case OpCode::negate: result = 1.0 - x[0]; break;
-      case OpCode::product: result = x[0] * x[1]; break;
-      case OpCode::sum: result = x[0] + x[1] - x[0] * x[1]; break;
-      case OpCode::less: result = x[0] < x[1] ? 1.0 : 0.0; break;
-      case OpCode::less_equal: result = x[0] <= x[1] ? 1.0 : 0.0; break;
-      case OpCode::greater: result = x[0] > x[1] ? 1.0 : 0.0; break;
-      case OpCode::greater_equal: result = x[0] >= x[1] ? 1.0 : 0.0; break;
-      case OpCode::ramp_up: result = ramp_up(x[0], x[1], x[2]); break;
-      case OpCode::ramp_down: result = 1.0 - ramp_up(x[0], x[1], x[2]); break;
-      case OpCode::triangle: result = triangle(x[0], x[1], x[2], x[3]); break;
-      case OpCode::trapezoid: result = trapezoid(x[0], x[1], x[2], x[3], x[4]); break;
-      case OpCode::minimum: result = std::min(x[0], x[1]); break;
-      case OpCode::maximum: result = std::max(x[0], x[1]); break;
-      case OpCode::absolute: result = std::abs(x[0]); break;
+      case OpCode::negate:
+        result = 1.0 - x[0];
+        break;
+      case OpCode::product:
+        result = x[0] * x[1];
+        break;
+      case OpCode::sum:
+        result = x[0] + x[1] - x[0] * x[1];
+        break;
+      case OpCode::less:
+        result = x[0] < x[1] ? 1.0 : 0.0;
+        break;
+      case OpCode::less_equal:
+        result = x[0] <= x[1] ? 1.0 : 0.0;
+        break;
+      case OpCode::greater:
+        result = x[0] > x[1] ? 1.0 : 0.0;
+        break;
+      case OpCode::greater_equal:
+        result = x[0] >= x[1] ? 1.0 : 0.0;
+        break;
+      case OpCode::ramp_up:
+        result = ramp_up(x[0], x[1], x[2]);
+        break;
+      case OpCode::ramp_down:
+        result = 1.0 - ramp_up(x[0], x[1], x[2]);
+        break;
+      case OpCode::triangle:
+        result = triangle(x[0], x[1], x[2], x[3]);
+        break;
+      case OpCode::trapezoid:
+        result = trapezoid(x[0], x[1], x[2], x[3], x[4]);
+        break;
+      case OpCode::minimum:
+        result = std::min(x[0], x[1]);
+        break;
+      case OpCode::maximum:
+        result = std::max(x[0], x[1]);
+        break;
+      case OpCode::absolute:
+        result = std::abs(x[0]);
+        break;
       // Not std::clamp: lo > hi must not be undefined behavior.
-      case OpCode::clamp: result = std::min(std::max(x[0], x[1]), x[2]); break;
+      case OpCode::clamp:
+        result = std::min(std::max(x[0], x[1]), x[2]);
+        break;
     }
     stack[top++] = result;
   }

@@ -12,15 +12,22 @@ Index find_by_name(const std::vector<T>& items, const std::string& name) {
   return it == items.end() ? kNotFound : static_cast<Index>(it - items.begin());
 }
 
-Literal negation(Literal l) { return Literal{l.proposition, !l.negated}; }
+Literal negation(Literal l) {
+  return Literal{l.proposition, !l.negated};
+}
 
 }  // namespace
 
-Index Network::find_proposition(const std::string& name) const {
-  return find_by_name(propositions, name);
+// Parameters are not called `name`: that is a member of Network.
+Index Network::find_proposition(const std::string& key) const {
+  return find_by_name(propositions, key);
 }
-Index Network::find_module(const std::string& name) const { return find_by_name(modules, name); }
-Index Network::find_goal(const std::string& name) const { return find_by_name(goals, name); }
+Index Network::find_module(const std::string& key) const {
+  return find_by_name(modules, key);
+}
+Index Network::find_goal(const std::string& key) const {
+  return find_by_name(goals, key);
+}
 
 void build_links(Network& network) {
   const auto module_count = static_cast<Index>(network.modules.size());

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "csf/log.hpp"
-#include "suggest.hpp"
+#include "csf/suggest.hpp"
 
 namespace csf {
 
@@ -53,7 +53,7 @@ class Parser {
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
       problem(key, fmt::format("unknown key '{}{}'{}; known keys: {}", where, k,
-                               detail::did_you_mean(k, known), list));
+                               did_you_mean(k, known), list));
     }
   }
 
@@ -243,7 +243,7 @@ class Parser {
             for (const auto& c : player.setup.skills) listed.push_back(c.type);
             problem(values, fmt::format("'{}params.{}': '{}' is not in this player's components or "
                                         "skills{}",
-                                        where, cname, cname, detail::did_you_mean(cname, listed)));
+                                        where, cname, cname, did_you_mean(cname, listed)));
             continue;
           }
           for (const auto& [pkey, pnode] : *values.as_table()) {

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "csf/error.hpp"
-#include "suggest.hpp"
+#include "csf/suggest.hpp"
 
 namespace csf {
 
@@ -189,7 +189,7 @@ std::optional<ParameterValue> convert(const std::string& component, const Parame
       if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
         problem =
             fmt::format("{}: parameter '{}' = \"{}\" is not allowed{}; allowed: {}", component,
-                        spec.name, s, detail::did_you_mean(s, spec.choices), spec.allowed());
+                        spec.name, s, did_you_mean(s, spec.choices), spec.allowed());
         return std::nullopt;
       }
       return raw;
@@ -220,7 +220,7 @@ Parameters Parameters::validate(const std::string& component,
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       problems.push_back(
           {fmt::format("{}: unknown parameter '{}'{}; parameters: {}", component, r.name,
-                       detail::did_you_mean(r.name, names), known.empty() ? "(none)" : known),
+                       did_you_mean(r.name, names), known.empty() ? "(none)" : known),
            r.where, ErrorCode::parameter_unknown});
       continue;
     }

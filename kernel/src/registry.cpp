@@ -4,7 +4,7 @@
 
 #include "component_checks.hpp"
 #include "csf/log.hpp"
-#include "suggest.hpp"
+#include "csf/suggest.hpp"
 
 namespace csf {
 
@@ -84,7 +84,7 @@ const ComponentType& ComponentRegistry::get(const std::string& name) const {
   std::vector<std::string> names;
   for (const auto& [n, t] : types_) names.push_back(n);
   throw Error(ErrorCode::unknown_component,
-              fmt::format("unknown component '{}'{}", name, detail::did_you_mean(name, names)));
+              fmt::format("unknown component '{}'{}", name, did_you_mean(name, names)));
 }
 
 std::vector<const ComponentType*> ComponentRegistry::types() const {

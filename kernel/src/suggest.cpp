@@ -1,8 +1,8 @@
-#include "suggest.hpp"
+#include "csf/suggest.hpp"
 
 #include <algorithm>
 
-namespace csf::detail {
+namespace csf {
 
 // Optimal string alignment distance: insertions, deletions, substitutions and transpositions of
 // neighbours each cost 1 ("spede" is one step from "speed").
@@ -43,4 +43,4 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
-}  // namespace csf::detail
+}  // namespace csf

@@ -57,14 +57,17 @@ class Engine {
   const std::vector<double>& thresholds() const { return thresholds_; }
 
  private:
-  // Working memory of one selection pass, sized in the constructor so that decide() does not
-  // allocate when tracing is off.
+  // Working memory of decide(), sized in the constructor so that decide() does not allocate
+  // when tracing is off.
   struct Scratch {
+    std::vector<double> goal_base;    // per module and goal: absmax over goal links alone
+    std::vector<double> link_weight;  // per module link: its candidate is link_weight · σ(a_jg)
     std::vector<Index> candidates;            // modules that pass every threshold they face
     std::vector<std::int64_t> free_units;     // per resource, in this pass
     std::vector<std::uint8_t> used, blocked;  // per resource: taken / blocked by θ in this pass
   };
-  void iterate(std::span<const double> truth);
+  void prepare(std::span<const double> truth);  // what stays fixed during one decision
+  void iterate();
   std::vector<Index> selection_pass(std::vector<double>& thresholds_used);
 
   std::shared_ptr<const Network> network_;

@@ -1,0 +1,76 @@
+#include "csf/features.hpp"
+
+#include <algorithm>
+
+namespace csf {
+
+const char* to_string(Quantity q) {
+  switch (q) {
+    case Quantity::truth: return "truth value";
+    case Quantity::scalar: return "plain number";
+    case Quantity::length: return "length";
+    case Quantity::angle: return "angle";
+    case Quantity::time: return "time";
+    case Quantity::speed: return "speed";
+    case Quantity::angular_speed: return "angular speed";
+  }
+  return "?";
+}
+
+const char* si_unit(Quantity q) {
+  switch (q) {
+    case Quantity::length: return "m";
+    case Quantity::angle: return "rad";
+    case Quantity::time: return "s";
+    case Quantity::speed: return "m/s";
+    case Quantity::angular_speed: return "rad/s";
+    default: return "";
+  }
+}
+
+void FeatureRegistry::add(Feature feature) {
+  auto it = std::find_if(features_.begin(), features_.end(),
+                         [&](const Feature& f) { return f.name == feature.name; });
+  if (it != features_.end()) *it = std::move(feature);
+  else features_.push_back(std::move(feature));
+}
+
+const Feature* FeatureRegistry::find(std::string_view name) const {
+  auto it = std::find_if(features_.begin(), features_.end(), [&](const Feature& f) { return f.name == name; });
+  return it == features_.end() ? nullptr : &*it;
+}
+
+const FeatureRegistry& FeatureRegistry::builtin() {
+  static const FeatureRegistry registry = [] {
+    FeatureRegistry r;
+    using Q = Quantity;
+    // Ball, relative to the robot (paper section III: heading accurate, range noisy).
+    r.add({"ball.distance", Q::length, "distance from the robot centre to the ball"});
+    r.add({"ball.angle", Q::angle, "bearing of the ball in the robot frame, (-pi, pi]"});
+    r.add({"ball.speed", Q::speed, "speed of the ball over ground"});
+    r.add({"ball.age", Q::time, "time since the ball was last observed by anyone"});
+    r.add({"ball.confidence", Q::truth, "how sure the world model is of the ball position"});
+    r.add({"ball.to_own_goal", Q::length, "distance from the ball to the own goal centre"});
+    r.add({"ball.to_opponent_goal", Q::length, "distance from the ball to the opponent goal centre"});
+    // Goals, from the robot.
+    r.add({"goal.distance", Q::length, "distance to the opponent goal centre"});
+    r.add({"goal.angle", Q::angle, "bearing of the opponent goal centre in the robot frame"});
+    r.add({"goal.free_angle", Q::angle, "widest free opening of the opponent goal seen from the ball"});
+    r.add({"own_goal.distance", Q::length, "distance to the own goal centre"});
+    // Obstacles and motion.
+    r.add({"obstacle.distance", Q::length, "distance to the nearest obstacle in the driving direction"});
+    r.add({"opponent.distance", Q::length, "distance to the nearest opponent"});
+    r.add({"opponent.ball_distance", Q::length, "distance from the ball to the nearest opponent"});
+    r.add({"teammate.ball_distance", Q::length, "distance from the ball to the nearest teammate"});
+    r.add({"self.speed", Q::speed, "own translational speed"});
+    r.add({"self.stall_time", Q::time, "time the wheels have been commanded without progress"});
+    r.add({"self.penalty_area_time", Q::time, "time spent in a penalty area without interruption"});
+    r.add({"self.preferred_pose_distance", Q::length, "distance to the role's preferred pose"});
+    r.add({"self.preferred_pose_angle", Q::angle, "heading error to the role's preferred pose"});
+    r.add({"self.wait_time", Q::time, "time spent waiting for a pass"});
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace csf
