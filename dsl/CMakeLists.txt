@@ -12,6 +12,7 @@ add_library(csf_dsl SHARED
   src/skills.cpp
   src/analysis.cpp
   src/compiler.cpp
+  src/action_selection.cpp
   src/network.cpp
   src/evaluate.cpp
   src/engine.cpp)

@@ -20,6 +20,16 @@ target_compile_definitions(kernel_tests PRIVATE
 add_dependencies(kernel_tests csf_test_plugins)
 gtest_discover_tests(kernel_tests DISCOVERY_MODE PRE_TEST)
 
+# The behavior-network language and engine.
+find_package(rapidcheck REQUIRED)
+add_executable(dsl_tests
+  dsl/diagnostics_test.cpp
+  dsl/engine_test.cpp
+  dsl/engine_properties_test.cpp)
+target_link_libraries(dsl_tests PRIVATE csf::dsl GTest::gtest_main GTest::gmock rapidcheck rapidcheck_gtest csf_warnings)
+target_include_directories(dsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(dsl_tests DISCOVERY_MODE PRE_TEST)
+
 # The csf command, run as a user runs it.
 add_executable(cli_tests apps/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)

@@ -48,6 +48,11 @@ Quantity quantity_of(ast::Dimension d) {
   return Quantity::scalar;
 }
 
+std::string with_article(Quantity q) {
+  const std::string words = to_string(q);
+  return (words[0] == 'a' ? "an " : "a ") + words;
+}
+
 const char* unit_hint(Quantity q) {
   switch (q) {
     case Quantity::length: return "m, cm or mm";
@@ -236,12 +241,12 @@ class Checker {
       current_file_ = d.file;
       current_depends_ = &depends[d.index];
       current_uses_feature_ = false;
-      const Quantity q = check_expr(*d.proposition->definition);
-      if (q != Quantity::truth && q != Quantity::scalar && !failed_) {
+      const auto q = check_expr(*d.proposition->definition);
+      if (q && *q != Quantity::truth && *q != Quantity::scalar && !failed_) {
         diagnostics_.error("E005", d.file, d.proposition->definition->range,
-                           fmt::format("proposition '{}' must be a truth value, but its definition is a {}; "
+                           fmt::format("proposition '{}' must be a truth value, but its definition is {}; "
                                        "compare it or use ramp_up/ramp_down",
-                                       name, to_string(q)));
+                                       name, with_article(*q)));
       }
       failed_ = false;
       emit(*d.proposition->definition, net_->propositions[d.index].program);
@@ -280,8 +285,9 @@ class Checker {
     for (Index i = 0; i < live.size(); ++i) origins_.proposition_constant[i] = !live[i];
   }
 
-  // Type of an expression; reports problems (E002, E005) once per expression.
-  Quantity check_expr(const ast::Expr& e) {
+  // Type of an expression; reports problems (E002, E005). nullopt: unknown because a name in it
+  // is unknown (already reported), compatible with anything so nothing cascades.
+  std::optional<Quantity> check_expr(const ast::Expr& e) {
     using K = ast::Expr::Kind;
     switch (e.kind) {
       case K::number: return quantity_of(e.number.dimension);
@@ -290,19 +296,19 @@ class Checker {
       case K::conjunction:
       case K::disjunction: {
         for (const auto& a : e.args) {
-          const Quantity q = check_expr(*a);
-          if (q != Quantity::truth && q != Quantity::scalar) {
-            type_error(a->range, fmt::format("'{}' needs truth values, but this is a {}",
+          const auto q = check_expr(*a);
+          if (q && *q != Quantity::truth && *q != Quantity::scalar) {
+            type_error(a->range, fmt::format("'{}' needs truth values, but this is {}",
                                              e.kind == K::negate ? "not" : e.kind == K::conjunction ? "and" : "or",
-                                             to_string(q)));
+                                             with_article(*q)));
           }
         }
         return Quantity::truth;
       }
       case K::compare: {
-        const Quantity a = check_expr(*e.args[0]);
-        const Quantity b = check_expr(*e.args[1]);
-        compatible(a, b, e.args[0]->range, e.args[1]->range, "compares");
+        const auto a = check_expr(*e.args[0]);
+        const auto b = check_expr(*e.args[1]);
+        if (a && b) compatible(*a, *b, e.args[0]->range, e.args[1]->range, "compares");
         return Quantity::truth;
       }
       case K::call: return check_call(e);
@@ -310,7 +316,7 @@ class Checker {
     return Quantity::scalar;
   }
 
-  Quantity check_name(const ast::Name& name) {
+  std::optional<Quantity> check_name(const ast::Name& name) {
     if (auto it = scope_.find(name.text); it != scope_.end()) {
       if (it->second.kind == DeclKind::proposition) {
         current_depends_->insert(it->second.index);
@@ -331,10 +337,10 @@ class Checker {
                        fmt::format("unknown proposition or feature '{}'{}", name.text,
                                    did_you_mean(name.text, candidates)));
     failed_ = true;
-    return Quantity::truth;
+    return std::nullopt;
   }
 
-  Quantity check_call(const ast::Expr& e) {
+  std::optional<Quantity> check_call(const ast::Expr& e) {
     const Function* fn = nullptr;
     for (const auto& f : kFunctions) {
       if (e.name.text == f.name) fn = &f;
@@ -348,18 +354,19 @@ class Checker {
                                      e.name.text, did_you_mean(e.name.text, names)));
       failed_ = true;
       for (const auto& a : e.args) check_expr(*a);
-      return Quantity::truth;
+      return std::nullopt;
     }
-    std::vector<Quantity> types;
+    std::vector<std::optional<Quantity>> types;
     for (const auto& a : e.args) types.push_back(check_expr(*a));
     if (e.args.size() != fn->arity) {
       type_error(e.range, fmt::format("'{}' takes {} arguments, not {}", fn->name, fn->arity, e.args.size()));
       return fn->membership ? Quantity::truth : Quantity::scalar;
     }
     for (std::size_t i = 1; i < types.size(); ++i) {
-      compatible(types[0], types[i], e.args[0]->range, e.args[i]->range, fn->name);
+      if (types[0] && types[i]) compatible(*types[0], *types[i], e.args[0]->range, e.args[i]->range, fn->name);
     }
-    return fn->membership ? Quantity::truth : types[0];
+    if (fn->membership) return Quantity::truth;
+    return types[0];
   }
 
   // Two operands must measure the same thing; a plain number goes with truth values and plain
@@ -368,11 +375,11 @@ class Checker {
     auto plainish = [](Quantity q) { return q == Quantity::scalar || q == Quantity::truth; };
     if (a == b || (plainish(a) && plainish(b))) return;
     if (plainish(b) && !plainish(a)) {
-      type_error(rb, fmt::format("{} a {} with a plain number; write a unit ({})", what, to_string(a), unit_hint(a)));
+      type_error(rb, fmt::format("{} {} with a plain number; write a unit ({})", what, with_article(a), unit_hint(a)));
     } else if (plainish(a) && !plainish(b)) {
-      type_error(ra, fmt::format("{} a plain number with a {}; write a unit ({})", what, to_string(b), unit_hint(b)));
+      type_error(ra, fmt::format("{} a plain number with {}; write a unit ({})", what, with_article(b), unit_hint(b)));
     } else {
-      type_error(rb, fmt::format("{} a {} with a {}", what, to_string(a), to_string(b)));
+      type_error(rb, fmt::format("{} {} with {}", what, with_article(a), with_article(b)));
     }
   }
 
@@ -462,8 +469,8 @@ class Checker {
   void check_fraction(const ast::Number& n, const char* what, const std::string& owner) {
     if (!n.unit.empty()) {
       diagnostics_.error("E005", main_file(), n.range,
-                         fmt::format("{} of '{}' is a plain number in [0, 1], not a {}", what, owner,
-                                     to_string(quantity_of(n.dimension))));
+                         fmt::format("{} of '{}' is a plain number in [0, 1], not {}", what, owner,
+                                     with_article(quantity_of(n.dimension))));
     } else if (n.value < 0.0 || n.value > 1.0) {
       diagnostics_.error("E004", main_file(), n.range,
                          fmt::format("{} of '{}' must be in [0, 1], not {}", what, owner, n.text));
@@ -499,8 +506,8 @@ class Checker {
       goal.name = name;
       if (!g.condition && files_.files[0].complete) {  // after a syntax error the field may be lost
         diagnostics_.error("E008", main_file(), g.name.range, fmt::format("goal '{}' has no condition", name));
-      } else if (auto lit = literal(*g.condition, main_file())) {
-        goal.condition = *lit;
+      } else if (g.condition) {
+        if (auto lit = literal(*g.condition, main_file())) goal.condition = *lit;
       }
       goal.relevance = conjunction(g.relevance, main_file());
       if (g.importance) {

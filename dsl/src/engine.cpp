@@ -47,18 +47,38 @@ void absmax(double& current, double candidate) {
   throw std::invalid_argument("csf::dsl::Engine: " + what);
 }
 
+// Checked once, so that decide() can index without checks. The compiler's networks pass; this
+// is for hand-built ones.
 void validate(const Network& net) {
   const std::size_t modules = net.modules.size();
-  if (net.goal_link_begin.size() != modules + 1 || net.module_link_begin.size() != modules + 1) {
-    invalid("network '" + net.name + "' has no links; call build_links() first");
+  const auto check = [&](bool ok, const std::string& what) {
+    if (!ok) invalid("network '" + net.name + "': " + what);
+  };
+  check(net.goal_link_begin.size() == modules + 1 && net.module_link_begin.size() == modules + 1,
+        "no links; call build_links() first");
+  check(net.goal_link_begin.back() == net.goal_links.size() &&
+            net.module_link_begin.back() == net.module_links.size() &&
+            std::is_sorted(net.goal_link_begin.begin(), net.goal_link_begin.end()) &&
+            std::is_sorted(net.module_link_begin.begin(), net.module_link_begin.end()),
+        "link arrays do not match their begin indices");
+  check(!net.resources.empty(), "no resource 'body'");
+  const auto literal_ok = [&](const Literal& l) { return l.proposition < net.propositions.size(); };
+  for (const Goal& g : net.goals) {
+    check(
+        literal_ok(g.condition) && std::all_of(g.relevance.begin(), g.relevance.end(), literal_ok),
+        "goal '" + g.name + "' names a proposition index out of range");
   }
-  if (net.resources.empty()) invalid("network '" + net.name + "' has no resource 'body'");
   for (const Module& m : net.modules) {
+    check(std::all_of(m.preconditions.begin(), m.preconditions.end(), literal_ok),
+          "module '" + m.name + "' names a proposition index out of range");
     for (const ResourceUse& use : uses_of(m)) {
-      if (use.resource >= net.resources.size()) {
-        invalid("module '" + m.name + "' uses a resource index out of range");
-      }
+      check(use.resource < net.resources.size(),
+            "module '" + m.name + "' uses a resource index out of range");
     }
+  }
+  for (const GoalLink& link : net.goal_links) check(link.goal < net.goals.size(), "bad goal link");
+  for (const ModuleLink& link : net.module_links) {
+    check(link.source < modules && literal_ok(link.precondition), "bad module link");
   }
 }
 
@@ -160,10 +180,10 @@ void Engine::iterate() {
   const double* sigma = previous_per_goal_.data();
   const double* weight = scratch_.link_weight.data();
 
-  // Goal by goal, so the running absmax stays in registers. The absmax is a serial chain
-  // (compare, then blend), so the links of k are split into two contiguous halves run side by
-  // side. That is exact, ties included: over a sequence A then B, sequential absmax gives B's
-  // first largest if it beats A's result, else A's result.
+  // Goal by goal, so the running absmax stays in a register. Each absmax step depends on the
+  // previous one, so the links into k are split into two contiguous halves run side by side
+  // (about 20 % faster). That is exact, ties included: absmax over A then B in sequence gives
+  // B's first largest candidate if it beats A's result, else A's result.
   const auto candidate = [&](Index i, std::size_t g) {
     return weight[i] * sigma[std::size_t{net.module_links[i].source} * goals + g];
   };
@@ -210,7 +230,7 @@ std::vector<Index> Engine::selection_pass(std::vector<double>& thresholds_used) 
   s.candidates.clear();
   for (std::size_t k = 0; k < net.modules.size(); ++k) {
     const double h = modules_[k].h;
-    if (h < kMinH) continue;
+    if (!(h >= kMinH)) continue;  // written so that a NaN h (from a NaN truth) is skipped too
     bool clears = true;
     for (const ResourceUse& use : uses_of(net.modules[k])) {
       if (h < thresholds_used[use.resource]) {

@@ -305,11 +305,42 @@ TEST(Decisions, ResetRestoresTheInitialState) {
   }
 }
 
+TEST(Spreading, EqualMagnitudesKeepTheEarlierLink) {
+  // Into Target: a successor link from Needs (+) and a conflictor link from Hates (−) with
+  // exactly equal magnitudes (γ = δ, equal activations). The link from the module declared
+  // first comes first and wins.
+  for (bool needs_first : {true, false}) {
+    NetworkBuilder b;
+    b.parameters().delta = b.parameters().gamma;
+    b.proposition("p").proposition("done");
+    b.goal("g", "done");
+    const auto add_source = [&](bool needs) {
+      if (needs) {
+        b.module("Needs", {"p"}, {{"done", 0.5}});
+      } else {
+        b.module("Hates", {"not p"}, {{"done", 0.5}});
+      }
+    };
+    add_source(needs_first);
+    add_source(!needs_first);
+    b.module("Target", {}, {{"p", 0.5}});
+    Engine engine(b.build());
+    engine.set_tracing(true);
+    const Decision d = engine.decide(std::vector<double>{0.5, 0.0});
+    // At t = 2: γ · a_jg^1 · ex · (1 − τ(p)), with a_jg^1 = γ · 1 · 0.5 for both sources.
+    const double expected = 0.8 * 0.4 * 0.5 * 0.5;
+    EXPECT_NEAR(d.trace.at(1).modules[2].per_goal[0], needs_first ? expected : -expected, kTol);
+  }
+}
+
 TEST(Decisions, MisuseIsRefused) {
   EXPECT_THROW(Engine(nullptr), std::invalid_argument);
   auto unlinked = std::make_shared<Network>(*worked_example());
   unlinked->goal_link_begin.clear();
   EXPECT_THROW(Engine{unlinked}, std::invalid_argument);
+  auto bad_literal = std::make_shared<Network>(*worked_example());
+  bad_literal->modules[0].preconditions.push_back({99, false});
+  EXPECT_THROW(Engine{bad_literal}, std::invalid_argument);
   Engine engine(worked_example());
   const std::vector<double> short_truth = {0.5, 0.5};
   EXPECT_THROW(engine.decide(short_truth), std::invalid_argument);
