@@ -24,6 +24,7 @@ gtest_discover_tests(kernel_tests DISCOVERY_MODE PRE_TEST)
 find_package(rapidcheck REQUIRED)
 add_executable(dsl_tests
   dsl/diagnostics_test.cpp
+  dsl/action_selection_test.cpp
   dsl/engine_test.cpp
   dsl/engine_properties_test.cpp)
 target_link_libraries(dsl_tests PRIVATE csf::dsl GTest::gtest_main GTest::gmock rapidcheck rapidcheck_gtest csf_warnings)
@@ -31,8 +32,9 @@ target_include_directories(dsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(dsl_tests DISCOVERY_MODE PRE_TEST)
 
 # The csf command, run as a user runs it.
-add_executable(cli_tests apps/cli_test.cpp)
+add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
   CSF_EXECUTABLE="$<TARGET_FILE:csf>"
   CSF_TEST_PLUGIN_DIR="${CSF_TEST_PLUGIN_DIR}"

@@ -9,28 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "apps/run_command.hpp"
 #include <string>
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-Result run(const std::string& args, bool merge_stderr = true) {
-  const std::string command = fmt::format("env -u CSF_PLUGIN_PATH '{}' {}{}", CSF_EXECUTABLE, args,
-                                          merge_stderr ? " 2>&1" : " 2>/dev/null");
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using cli_test::Result;
+using cli_test::run;
 
 std::string test_plugin(const std::string& name) {
   return fmt::format("{}/{}/lib{}.so", CSF_TEST_PLUGIN_DIR, name, name);

@@ -45,7 +45,7 @@ std::vector<std::string> names(const Network& n, const std::vector<Index>& modul
 // ---------------------------------------------------------------------------------------------
 // Network lookups and links
 
-TEST(Network, FindsByName) {
+TEST(EngineNetwork, FindsByName) {
   auto n = worked_example();
   EXPECT_EQ(n->find_proposition("haveBall"), 1u);
   EXPECT_EQ(n->find_module("Shoot"), kShoot);
@@ -55,7 +55,7 @@ TEST(Network, FindsByName) {
   EXPECT_EQ(n->find_goal(""), kNotFound);
 }
 
-TEST(Links, WorkedExampleHasExactlyTheLinksOfTheTable) {
+TEST(EngineLinks, WorkedExampleHasExactlyTheLinksOfTheTable) {
   auto n = worked_example();
   const Literal have_ball{1, false};
   const Literal not_have_ball{1, true};
@@ -103,7 +103,7 @@ TEST(Links, WorkedExampleHasExactlyTheLinksOfTheTable) {
   }
 }
 
-TEST(Links, NoSelfLinksAndRebuildingIsIdempotent) {
+TEST(EngineLinks, NoSelfLinksAndRebuildingIsIdempotent) {
   NetworkBuilder b;
   b.proposition("p").proposition("q");
   b.goal("g", "q");
@@ -120,7 +120,7 @@ TEST(Links, NoSelfLinksAndRebuildingIsIdempotent) {
   EXPECT_EQ(n->goal_link_begin, (std::vector<Index>{0, 1}));
 }
 
-TEST(Links, OneEffectCanLinkToSeveralGoals) {
+TEST(EngineLinks, OneEffectCanLinkToSeveralGoals) {
   NetworkBuilder b;
   b.proposition("p");
   b.goal("wantP", "p").goal("wantNotP", "not p");
@@ -136,7 +136,7 @@ TEST(Links, OneEffectCanLinkToSeveralGoals) {
 // ---------------------------------------------------------------------------------------------
 // EBN.md's worked example
 
-TEST(WorkedExample, MotivationsAndExecutabilities) {
+TEST(EngineWorkedExample, MotivationsAndExecutabilities) {
   Engine engine(worked_example());
   engine.decide(worked_example_truth());
   ASSERT_EQ(engine.motivations().size(), 2u);
@@ -148,7 +148,7 @@ TEST(WorkedExample, MotivationsAndExecutabilities) {
   EXPECT_NEAR(engine.modules()[kShoot].executability, 0.1, kTol);
 }
 
-TEST(WorkedExample, FirstTwoIterationsMatchTheTable) {
+TEST(EngineWorkedExample, FirstTwoIterationsMatchTheTable) {
   Engine engine(worked_example());
   engine.set_tracing(true);
   const Decision d = engine.decide(worked_example_truth());
@@ -169,7 +169,7 @@ TEST(WorkedExample, FirstTwoIterationsMatchTheTable) {
   expect_module(t2[kShoot], 0.48, -0.175, 0.4575, 0.04575);
 }
 
-TEST(WorkedExample, GetBallExecutesAtIterationSixWithThetaPointThree) {
+TEST(EngineWorkedExample, GetBallExecutesAtIterationSixWithThetaPointThree) {
   Engine engine(worked_example());
   engine.set_tracing(true);
   const Decision d = engine.decide(worked_example_truth());
@@ -195,7 +195,7 @@ TEST(WorkedExample, GetBallExecutesAtIterationSixWithThetaPointThree) {
   EXPECT_NEAR(engine.modules()[kGetBall].h, 0.3798, kRounded);
 }
 
-TEST(WorkedExample, SigmoidTransfer) {
+TEST(EngineWorkedExample, SigmoidTransfer) {
   auto network = worked_example(Transfer::sigmoid);
   const double sigma0 = 1.0 / (1.0 + std::exp(5.0 * 0.55));
   EXPECT_NEAR(sigma0, 0.0600867, 1e-7);
@@ -220,7 +220,7 @@ TEST(WorkedExample, SigmoidTransfer) {
   EXPECT_NEAR(d.thresholds[0], 0.3, kTol);
 }
 
-TEST(WorkedExample, TracingOffRecordsNothing) {
+TEST(EngineWorkedExample, TracingOffRecordsNothing) {
   Engine engine(worked_example());
   const Decision d = engine.decide(worked_example_truth());
   EXPECT_TRUE(d.trace.empty());
@@ -230,7 +230,7 @@ TEST(WorkedExample, TracingOffRecordsNothing) {
 // ---------------------------------------------------------------------------------------------
 // Decisions: max_iterations, persistence, reset
 
-TEST(Decisions, MaxIterationsIsRespected) {
+TEST(EngineDecisions, MaxIterationsIsRespected) {
   auto b = worked_example_builder();
   b.parameters().max_iterations = 5;
   Engine engine(b.build());
@@ -250,7 +250,7 @@ TEST(Decisions, MaxIterationsIsRespected) {
   EXPECT_NEAR(engine.modules()[kGetBall].h, 0.3798, kRounded);
 }
 
-TEST(Decisions, OneIterationPerDecisionReproducesTheIterations) {
+TEST(EngineDecisions, OneIterationPerDecisionReproducesTheIterations) {
   auto b = worked_example_builder();
   b.parameters().max_iterations = 1;
   Engine engine(b.build());
@@ -268,7 +268,7 @@ TEST(Decisions, OneIterationPerDecisionReproducesTheIterations) {
   }
 }
 
-TEST(Decisions, ZeroMaxIterationsRunsNothing) {
+TEST(EngineDecisions, ZeroMaxIterationsRunsNothing) {
   auto b = worked_example_builder();
   b.parameters().max_iterations = 0;
   Engine engine(b.build());
@@ -279,7 +279,7 @@ TEST(Decisions, ZeroMaxIterationsRunsNothing) {
   EXPECT_EQ(engine.modules()[kGetBall].activation, 0.0);
 }
 
-TEST(Decisions, ResetRestoresTheInitialState) {
+TEST(EngineDecisions, ResetRestoresTheInitialState) {
   auto b = worked_example_builder();
   b.parameters().max_iterations = 3;
   auto network = b.build();
@@ -305,7 +305,7 @@ TEST(Decisions, ResetRestoresTheInitialState) {
   }
 }
 
-TEST(Spreading, EqualMagnitudesKeepTheEarlierLink) {
+TEST(EngineSpreading, EqualMagnitudesKeepTheEarlierLink) {
   // Into Target: a successor link from Needs (+) and a conflictor link from Hates (−) with
   // exactly equal magnitudes (γ = δ, equal activations). The link from the module declared
   // first comes first and wins.
@@ -333,7 +333,7 @@ TEST(Spreading, EqualMagnitudesKeepTheEarlierLink) {
   }
 }
 
-TEST(Decisions, MisuseIsRefused) {
+TEST(EngineDecisions, MisuseIsRefused) {
   EXPECT_THROW(Engine(nullptr), std::invalid_argument);
   auto unlinked = std::make_shared<Network>(*worked_example());
   unlinked->goal_link_begin.clear();
@@ -366,12 +366,11 @@ void add_fixed(NetworkBuilder& b, const std::string& name, double h,
 
 const std::vector<double> kNotDone = {0.0};
 
-TEST(Resources, ModuleNeedingMoreUnitsThanExistNeverRuns) {
+TEST(EngineResources, ModuleNeedingMoreUnitsThanExistNeverRuns) {
   auto b = fixed_h_builder();
   add_fixed(b, "Greedy", 0.9, {{"body", 2}});
   add_fixed(b, "Modest", 0.55);
   Engine engine(b.build());
-  engine.set_tracing(true);
   const Decision d = engine.decide(kNotDone);
   // Greedy clears θ but never fits; Modest waits until θ has decayed to 0.5.
   EXPECT_EQ(names(engine.network(), d.selected), (std::vector<std::string>{"Modest"}));
@@ -381,7 +380,7 @@ TEST(Resources, ModuleNeedingMoreUnitsThanExistNeverRuns) {
   }
 }
 
-TEST(Resources, OnlyModuleNeedingTooManyUnitsSelectsNothing) {
+TEST(EngineResources, OnlyModuleNeedingTooManyUnitsSelectsNothing) {
   auto b = fixed_h_builder();
   add_fixed(b, "Greedy", 0.9, {{"body", 2}});
   Engine engine(b.build());
@@ -392,7 +391,7 @@ TEST(Resources, OnlyModuleNeedingTooManyUnitsSelectsNothing) {
   EXPECT_EQ(engine.thresholds(), (std::vector<double>{0.8}));
 }
 
-TEST(Resources, ModulesOnDifferentResourcesExecuteInOnePass) {
+TEST(EngineResources, ModulesOnDifferentResourcesExecuteInOnePass) {
   auto b = fixed_h_builder();
   b.resource("kicker", 1);
   add_fixed(b, "Walk", 0.9);
@@ -403,7 +402,7 @@ TEST(Resources, ModulesOnDifferentResourcesExecuteInOnePass) {
   EXPECT_EQ(d.iteration, 1);
 }
 
-TEST(Resources, ModuleUsingBodyAndAnotherResource) {
+TEST(EngineResources, ModuleUsingBodyAndAnotherResource) {
   {
     auto b = fixed_h_builder();
     b.resource("kicker", 1);
@@ -427,7 +426,7 @@ TEST(Resources, ModuleUsingBodyAndAnotherResource) {
   }
 }
 
-TEST(Resources, MultiUnitResourceIsShared) {
+TEST(EngineResources, MultiUnitResourceIsShared) {
   auto b = fixed_h_builder();
   b.resource("radio", 2);
   add_fixed(b, "A", 0.9, {{"radio", 1}});
@@ -438,7 +437,7 @@ TEST(Resources, MultiUnitResourceIsShared) {
             (std::vector<std::string>{"C", "A"}));
 }
 
-TEST(Resources, ThresholdsDecayPerResource) {
+TEST(EngineResources, ThresholdsDecayPerResource) {
   auto b = fixed_h_builder();
   b.resource("kicker", 1).resource("arm", 1);
   b.parameters().max_iterations = 1;
@@ -464,7 +463,7 @@ TEST(Resources, ThresholdsDecayPerResource) {
   EXPECT_NEAR(engine.thresholds()[kKicker], 0.7, kTol);
 }
 
-TEST(Resources, UsedResourceResetsEvenWhenItAlsoBlocked) {
+TEST(EngineResources, UsedResourceResetsEvenWhenItAlsoBlocked) {
   auto b = fixed_h_builder();
   b.resource("body", 2);
   add_fixed(b, "Strong", 0.9);
@@ -475,7 +474,7 @@ TEST(Resources, UsedResourceResetsEvenWhenItAlsoBlocked) {
   EXPECT_NEAR(engine.thresholds()[0], 0.8, kTol);
 }
 
-TEST(Resources, ThresholdNeverDropsBelowTheFloor) {
+TEST(EngineResources, ThresholdNeverDropsBelowTheFloor) {
   auto b = fixed_h_builder();
   b.parameters().theta_decay = 0.5;
   add_fixed(b, "Faint", 0.02);
@@ -488,7 +487,7 @@ TEST(Resources, ThresholdNeverDropsBelowTheFloor) {
   EXPECT_EQ(d.iteration, 3);
 }
 
-TEST(Selection, TiesGoToTheModuleDeclaredFirst) {
+TEST(EngineSelection, TiesGoToTheModuleDeclaredFirst) {
   for (const auto& [first, second] : {std::pair{"Alpha", "Beta"}, std::pair{"Beta", "Alpha"}}) {
     auto b = fixed_h_builder();
     add_fixed(b, first, 0.9);
@@ -499,7 +498,7 @@ TEST(Selection, TiesGoToTheModuleDeclaredFirst) {
   }
 }
 
-TEST(Selection, HigherHWinsRegardlessOfDeclarationOrder) {
+TEST(EngineSelection, HigherHWinsRegardlessOfDeclarationOrder) {
   auto b = fixed_h_builder();
   add_fixed(b, "Low", 0.85);
   add_fixed(b, "High", 0.9);
@@ -508,7 +507,7 @@ TEST(Selection, HigherHWinsRegardlessOfDeclarationOrder) {
             (std::vector<std::string>{"High"}));
 }
 
-TEST(Selection, HBelowOneHundredthIsNeverSelectedAndBlocksNothing) {
+TEST(EngineSelection, HBelowOneHundredthIsNeverSelectedAndBlocksNothing) {
   auto b = fixed_h_builder();
   b.parameters().max_iterations = 100;
   add_fixed(b, "Whisper", 0.009);
@@ -559,19 +558,19 @@ double call(OpCode code, const std::vector<double>& args) {
   return evaluate(program);
 }
 
-TEST(Evaluate, Leaves) {
+TEST(DerivedPropositions, Leaves) {
   EXPECT_DOUBLE_EQ(evaluate({push(0.3)}), 0.3);
   EXPECT_DOUBLE_EQ(evaluate({feature(1)}, {0.9, 0.42}), 0.42);
   EXPECT_DOUBLE_EQ(evaluate({prop(0)}), 0.7);
 }
 
-TEST(Evaluate, FuzzyLogic) {
+TEST(DerivedPropositions, FuzzyLogic) {
   EXPECT_DOUBLE_EQ(call(OpCode::negate, {0.3}), 0.7);
   EXPECT_DOUBLE_EQ(call(OpCode::product, {0.5, 0.4}), 0.2);
   EXPECT_DOUBLE_EQ(call(OpCode::sum, {0.5, 0.4}), 0.7);
 }
 
-TEST(Evaluate, ComparisonsAreCrispAndOrdered) {
+TEST(DerivedPropositions, ComparisonsAreCrispAndOrdered) {
   EXPECT_EQ(call(OpCode::less, {1.0, 2.0}), 1.0);
   EXPECT_EQ(call(OpCode::less, {2.0, 1.0}), 0.0);
   EXPECT_EQ(call(OpCode::less, {1.0, 1.0}), 0.0);
@@ -583,7 +582,7 @@ TEST(Evaluate, ComparisonsAreCrispAndOrdered) {
   EXPECT_EQ(call(OpCode::greater_equal, {1.0, 2.0}), 0.0);
 }
 
-TEST(Evaluate, Ramps) {
+TEST(DerivedPropositions, Ramps) {
   EXPECT_DOUBLE_EQ(call(OpCode::ramp_up, {1.0, 0.5, 1.5}), 0.5);
   EXPECT_EQ(call(OpCode::ramp_up, {0.2, 0.5, 1.5}), 0.0);
   EXPECT_EQ(call(OpCode::ramp_up, {2.0, 0.5, 1.5}), 1.0);
@@ -596,7 +595,7 @@ TEST(Evaluate, Ramps) {
   EXPECT_EQ(call(OpCode::ramp_down, {1.0, 1.0, 1.0}), 0.0);
 }
 
-TEST(Evaluate, TriangleAndTrapezoid) {
+TEST(DerivedPropositions, TriangleAndTrapezoid) {
   EXPECT_DOUBLE_EQ(call(OpCode::triangle, {0.5, 0.0, 1.0, 2.0}), 0.5);
   EXPECT_EQ(call(OpCode::triangle, {1.0, 0.0, 1.0, 2.0}), 1.0);
   EXPECT_DOUBLE_EQ(call(OpCode::triangle, {1.5, 0.0, 1.0, 3.0}), 0.75);
@@ -611,7 +610,7 @@ TEST(Evaluate, TriangleAndTrapezoid) {
   EXPECT_EQ(call(OpCode::trapezoid, {-0.5, 0.0, 1.0, 2.0, 3.0}), 0.0);
 }
 
-TEST(Evaluate, MinMaxAbsClamp) {
+TEST(DerivedPropositions, MinMaxAbsClamp) {
   EXPECT_DOUBLE_EQ(call(OpCode::minimum, {0.3, 0.6}), 0.3);
   EXPECT_DOUBLE_EQ(call(OpCode::maximum, {0.3, 0.6}), 0.6);
   EXPECT_DOUBLE_EQ(call(OpCode::absolute, {-0.4}), 0.4);
@@ -620,14 +619,14 @@ TEST(Evaluate, MinMaxAbsClamp) {
   EXPECT_DOUBLE_EQ(call(OpCode::clamp, {0.4, 0.2, 0.6}), 0.4);
 }
 
-TEST(Evaluate, ResultIsClampedToTheUnitIntervalAndNanIsFalse) {
+TEST(DerivedPropositions, ResultIsClampedToTheUnitIntervalAndNanIsFalse) {
   EXPECT_EQ(evaluate({push(2.5)}), 1.0);
   EXPECT_EQ(evaluate({push(-0.5)}), 0.0);
   EXPECT_EQ(call(OpCode::absolute, {-2.0}), 1.0);
   EXPECT_EQ(evaluate({feature(0)}, {std::numeric_limits<double>::quiet_NaN()}), 0.0);
 }
 
-TEST(Evaluate, NestedExpressionAndDependencyOrder) {
+TEST(DerivedPropositions, NestedExpressionAndDependencyOrder) {
   // d1 = ramp_down(ball.distance, 0.3, 1.5); d2 = d1 and not in
   Network n;
   n.features = {"ball.distance"};
@@ -644,7 +643,7 @@ TEST(Evaluate, NestedExpressionAndDependencyOrder) {
   EXPECT_DOUBLE_EQ(truth[1], 0.75 * 0.75);
 }
 
-TEST(Evaluate, MalformedProgramsThrow) {
+TEST(DerivedPropositions, MalformedProgramsThrow) {
   EXPECT_THROW(evaluate({op(OpCode::product)}), std::invalid_argument);
   EXPECT_THROW(evaluate({push(0.1), push(0.2)}), std::invalid_argument);
   EXPECT_THROW(evaluate({}), std::invalid_argument);
