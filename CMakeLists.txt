@@ -16,6 +16,7 @@ include(CsfPlugin)         # csf_add_plugin(), shared with the installed package
 option(CSF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CSF_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(CSF_BUILD_EXAMPLES "Build examples/ in the tree as well" ON)
+option(CSF_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 # Where in-tree plugins land; the loader searches here by default (see kernel/src/plugin_search_path.cpp).
 set(CSF_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
@@ -48,6 +49,10 @@ endif()
 if(CSF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(CSF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(CsfPackage)

@@ -18,12 +18,18 @@ target_compile_definitions(kernel_bench PRIVATE
 add_dependencies(kernel_bench bench_plugin)
 set_target_properties(kernel_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+add_executable(dsl_bench dsl_bench.cpp)
+target_link_libraries(dsl_bench PRIVATE csf::dsl benchmark::benchmark_main csf_warnings)
+target_compile_definitions(dsl_bench PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+set_target_properties(dsl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
 # build/<preset>/bench/kernel_bench.json.
 add_custom_target(bench
   COMMAND kernel_bench --benchmark_format=json
                        --benchmark_out=${CMAKE_BINARY_DIR}/bench/kernel_bench.json
-  DEPENDS kernel_bench bench_plugin
+  COMMAND dsl_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/dsl_bench.json
+  DEPENDS kernel_bench bench_plugin dsl_bench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
   USES_TERMINAL

@@ -77,7 +77,7 @@ struct unary : p::sor<negate_n, compare_n> {};
 struct negate_n : p::seq<tok<kw_not>, p::must<unary>> {};
 struct and_n : p::seq<unary, p::star<tok<kw_and>, p::must<unary>>> {};
 struct or_n : p::seq<and_n, p::star<tok<kw_or>, p::must<and_n>>> {};
-struct expr : or_n {};
+struct expr : p::seq<or_n> {};  // a wrapper, so that or_n itself becomes a node
 
 // --- Statements --------------------------------------------------------------------------------
 struct true_n : kw_true {};

@@ -435,7 +435,15 @@ ast::File parse(const SourceFilePtr& source, Diagnostics& diagnostics) {
       diagnostics.error("E001", source, {}, std::string("syntax error: ") + e.what());
     }
   }
-  if (root) Builder(source, diagnostics).file(*root, file);
+  if (root) {
+    try {
+      Builder(source, diagnostics).file(*root, file);
+    } catch (const std::exception& e) {
+      // A tree shape the builder does not expect is a bug in csf, not in the file; say so rather
+      // than crash, and keep what was built.
+      diagnostics.error("E001", source, {}, std::string("internal error while reading the syntax tree: ") + e.what());
+    }
+  }
   file.complete = diagnostics.error_count() == errors_before;
   return file;
 }

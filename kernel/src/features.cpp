@@ -68,6 +68,16 @@ const FeatureRegistry& FeatureRegistry::builtin() {
     r.add({"self.preferred_pose_distance", Q::length, "distance to the role's preferred pose"});
     r.add({"self.preferred_pose_angle", Q::angle, "heading error to the role's preferred pose"});
     r.add({"self.wait_time", Q::time, "time spent waiting for a pass"});
+    r.add({"self.border_distance", Q::length, "distance from the robot centre to the nearest field border"});
+    // For the goalkeeper's tactics (paper Fig. 13).
+    r.add({"ball.speed_to_own_goal", Q::speed,
+           "component of the ball velocity towards the own goal line (negative: moving away)"});
+    r.add({"ball.own_goal_angle", Q::angle,
+           "bearing of the ball from the own goal centre against the field axis: 0 in front, +-pi/2 on the goal line"});
+    r.add({"opponent.heading_to_own_goal", Q::angle,
+           "angle between the heading of the opponent nearest the ball and its bearing to the own goal centre"});
+    r.add({"opponent.ball_line_to_own_goal", Q::angle,
+           "angle between the line from the opponent nearest the ball to the ball and its bearing to the own goal centre"});
     return r;
   }();
   return registry;

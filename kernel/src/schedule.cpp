@@ -23,9 +23,10 @@ std::string describe_cycle(
   std::string found;
   std::function<bool(std::size_t)> visit = [&](std::size_t n) -> bool {
     mark[n] = Mark::active;
-    for (const auto& [next, rep] : out[n]) {
+    for (const auto& edge : out[n]) {
+      const std::size_t next = edge.first;  // a named copy: C++20 lambdas cannot capture bindings
       if (done[next]) continue;
-      stack.emplace_back(n, rep);
+      stack.emplace_back(n, edge.second);
       if (mark[next] == Mark::active) {
         // The cycle is the part of the stack from `next` on.
         auto start = std::find_if(stack.begin(), stack.end(),

@@ -1,6 +1,7 @@
 // One golden test per diagnostic code of DSL.md (file, line, column, code, message), recovery
 // after syntax errors, and the rendering of diagnostics.
 #include <csf/dsl/compiler.hpp>
+#include <csf/dsl/engine.hpp>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -347,6 +348,32 @@ TEST(Compiler, NumbersAreStoredInSI) {
   EXPECT_EQ(std::get<std::string>(params[3].value), "x");
   EXPECT_EQ(std::get<bool>(params[4].value), true);
   EXPECT_EQ(std::get<std::string>(params[5].value), "quick");
+}
+
+TEST(Compiler, ParenthesesAndPrecedence) {
+  const CompileResult result = compile(R"(network n {
+  proposition a;
+  proposition b;
+  proposition c;
+  proposition grouped = not a and (b or c);
+  proposition plain = not a and b or c;
+  proposition nested = ((b));
+  goal g { condition: a; }
+  module M { skill: S; pre: grouped and plain and nested; effect: a 0.5; }
+}
+)");
+  ASSERT_TRUE(result.ok()) << csf::dsl::render(result.diagnostics.items().front());
+  const auto& net = *result.network;
+  std::vector<double> truth(net.propositions.size(), 0.0);
+  truth[net.find_proposition("a")] = 0.2;
+  truth[net.find_proposition("b")] = 0.5;
+  truth[net.find_proposition("c")] = 0.4;
+  csf::dsl::evaluate_propositions(net, truth, {});
+  const double b_or_c = 0.5 + 0.4 - 0.5 * 0.4;
+  EXPECT_NEAR(truth[net.find_proposition("grouped")], 0.8 * b_or_c, 1e-12);
+  const double not_a_and_b = 0.8 * 0.5;
+  EXPECT_NEAR(truth[net.find_proposition("plain")], not_a_and_b + 0.4 - not_a_and_b * 0.4, 1e-12);
+  EXPECT_NEAR(truth[net.find_proposition("nested")], 0.5, 1e-12);
 }
 
 TEST(Compiler, NetworkParametersAndImplicitBody) {
