@@ -9,8 +9,10 @@ packages=(
   g++ cmake ninja-build pkg-config git ccache
   # kernel and command line
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  # tests and benchmarks
-  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # behavior-network language
+  tao-pegtl-dev
+  # tests, property tests, benchmarks, fuzzing (clang with libFuzzer's runtime)
+  googletest libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev clang libclang-rt-14-dev
 )
 
 if [ "$(id -u)" -eq 0 ]; then
