@@ -41,7 +41,7 @@ int config_check_command(const ConfigCheckOptions& options) {
                      {"severity", "error"},
                      {"message", p.message}});
     }
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     for (const auto& p : problems) fmt::print(stderr, "{}\n", format_problem(p));
     if (problems.empty()) {

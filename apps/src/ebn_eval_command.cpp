@@ -142,7 +142,7 @@ int ebn_eval_command(const EbnEvalOptions& options) {
                               {"executed", names(*network, it.executed)}});
     }
   }
-  std::cout << out.dump(2) << "\n";
+  std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 

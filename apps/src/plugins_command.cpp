@@ -98,7 +98,7 @@ int plugins_command(const PluginsOptions& options) {
       out["errors"].push_back(
           {{"file", e.file.string()}, {"code", to_string(e.code)}, {"message", e.message}});
     }
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     print_text(path, registry, errors);
   }

@@ -117,7 +117,7 @@ std::string to_json(const std::vector<Diagnostic>& diagnostics) {
     }
     out.push_back(std::move(j));
   }
-  return out.dump(2);
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace csf::dsl

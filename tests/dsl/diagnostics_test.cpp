@@ -328,6 +328,14 @@ TEST(Diagnostics, JsonHasTheFieldsOfDslMd) {
   }
 }
 
+TEST(Diagnostics, InvalidUtf8InTheInputStillGivesValidJson) {
+  const CompileResult result = compile("network n {\n  goal g { condition \xff\xfe; }\n}\n");
+  ASSERT_FALSE(result.diagnostics.items().empty());
+  std::string json;
+  EXPECT_NO_THROW(json = csf::dsl::to_json(result.diagnostics.items()));
+  EXPECT_NE(json.find("E001"), std::string::npos);
+}
+
 TEST(Compiler, NumbersAreStoredInSI) {
   const CompileResult result = compile(R"(network n {
   proposition wide = goal.free_angle > 90 deg;
