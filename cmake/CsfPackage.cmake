@@ -1,13 +1,14 @@
-# Installation and the exported CMake package: find_package(csf) gives csf::kernel,
+# Installation and the exported CMake package: find_package(csf) gives csf::kernel, csf::dsl,
 # csf::testing and csf_add_plugin().
 include(CMakePackageConfigHelpers)
 
-install(TARGETS csf_kernel csf_testing EXPORT csfTargets
+install(TARGETS csf_kernel csf_dsl csf_testing EXPORT csfTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY kernel/include/csf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_BINARY_DIR}/kernel/include/csf/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/csf)
+install(DIRECTORY dsl/include/csf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY kernel/testing/include/csf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 
 set(CSF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/csf)

@@ -55,7 +55,8 @@ const Compiled& compiled(const std::string& network) {
   static std::map<std::string, Compiled> cache;
   auto it = cache.find(network);
   if (it == cache.end()) {
-    it = cache.emplace(network, Compiled{csf::dsl::compile_file(kNetworks / (network + ".ebn"))}).first;
+    it = cache.emplace(network, Compiled{csf::dsl::compile_file(kNetworks / (network + ".ebn"))})
+             .first;
   }
   return it->second;
 }
@@ -67,7 +68,9 @@ struct Case {
 };
 
 // For readable test output (instead of a byte dump of the parameter).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.state << " -> " << c.expected; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.state << " -> " << c.expected;
+}
 
 std::vector<Case> manifest() {
   std::vector<Case> cases;
@@ -139,8 +142,9 @@ TEST_P(NetworkChoice, SelectsExpectedModule) {
     why << "  " << net.modules[k].name << ": h=" << m.h << " a=" << m.activation
         << " e=" << m.executability << "\n";
   }
-  ASSERT_EQ(decision.selected.size(), 1u) << c.state << ": selected " << decision.selected.size()
-                                          << " modules\n" << why.str();
+  ASSERT_EQ(decision.selected.size(), 1u)
+      << c.state << ": selected " << decision.selected.size() << " modules\n"
+      << why.str();
   EXPECT_EQ(net.modules[decision.selected[0]].name, c.expected) << c.state << "\n" << why.str();
 }
 
@@ -164,9 +168,10 @@ TEST(NetworkManifest, CoversBothNetworks) {
 TEST(NetworkModules, OneModulePerSkill) {
   const std::map<std::string, std::vector<std::string>> skills{
       {"field_player",
-       {"GoToBall", "GetBall", "TurnBall", "ShootGoal", "MoveShootFeint", "DribbleBall", "ShootToPos",
-        "TurnAwayBall", "FreeFromStall", "WaitAndBlock", "BumpShootOffense", "BumpShootDefense", "GoToPos",
-        "SearchBall", "ObserveBall", "WaitForPass", "PassBall", "LeavePenaltyArea"}},
+       {"GoToBall", "GetBall", "TurnBall", "ShootGoal", "MoveShootFeint", "DribbleBall",
+        "ShootToPos", "TurnAwayBall", "FreeFromStall", "WaitAndBlock", "BumpShootOffense",
+        "BumpShootDefense", "GoToPos", "SearchBall", "ObserveBall", "WaitForPass", "PassBall",
+        "LeavePenaltyArea"}},
       {"goalkeeper",
        {"GoalieSearchBall", "GoalieBlock", "GoalieIntercept", "GoalieTurnToCorner",
         "GoalieInterceptOpponentHeading", "GoalieOpponentBallHeading"}}};
@@ -186,8 +191,8 @@ TEST(NetworkModules, OneModulePerSkill) {
 TEST(NetworkDiagnostics, BothNetworksCompileWithoutAnyDiagnostic) {
   for (const char* network : {"field_player", "goalkeeper"}) {
     const Compiled& comp = compiled(network);
-    EXPECT_TRUE(comp.result.diagnostics.items().empty())
-        << network << ".ebn:\n" << describe(comp.result.diagnostics);
+    EXPECT_TRUE(comp.result.diagnostics.items().empty()) << network << ".ebn:\n"
+                                                         << describe(comp.result.diagnostics);
     EXPECT_NE(comp.result.network, nullptr) << network;
   }
 }
