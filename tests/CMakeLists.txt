@@ -31,6 +31,12 @@ target_link_libraries(dsl_tests PRIVATE csf::dsl GTest::gtest_main GTest::gmock 
 target_include_directories(dsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(dsl_tests DISCOVERY_MODE PRE_TEST)
 
+# The shipped networks: they compile clean and pick the skill the paper would in hand-made states.
+add_executable(network_tests networks/network_choice_test.cpp)
+target_link_libraries(network_tests PRIVATE csf::dsl GTest::gtest_main nlohmann_json::nlohmann_json csf_warnings)
+target_compile_definitions(network_tests PRIVATE CSF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
+
 # The csf command, run as a user runs it.
 add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)

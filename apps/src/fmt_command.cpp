@@ -78,7 +78,9 @@ std::string replace_file(const fs::path& file, const std::string& text) {
   std::vector<char> temp(name.begin(), name.end());
   temp.push_back('\0');
   const int fd = ::mkstemp(temp.data());
-  if (fd < 0) return fmt::format("cannot create a temporary file in '{}': {}", directory.string(), std::strerror(errno));
+  if (fd < 0)
+    return fmt::format("cannot create a temporary file in '{}': {}", directory.string(),
+                       std::strerror(errno));
   struct stat st {};
   bool ok = ::stat(target.c_str(), &st) != 0 || ::fchmod(fd, st.st_mode & 07777) == 0;
   ok = ok && write_all(fd, text) && ::fsync(fd) == 0;

@@ -28,9 +28,7 @@ std::string quote(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else out += c;
+    out += c == '\n' ? std::string("\\n") : c == '\t' ? std::string("\\t") : std::string(1, c);
   }
   return out + "\"";
 }
@@ -39,54 +37,47 @@ std::string literal_text(const ast::Literal& l) {
   return (l.negated ? "not " : "") + l.name.text;
 }
 
-std::string conjunction_text(const std::vector<ast::Literal>& literals) {
-  std::string out;
-  for (const auto& l : literals) out += (out.empty() ? "" : " and ") + literal_text(l);
-  return out;
-}
-
 // Binding strength in the grammar: or < and < not < compare < primary.
 int precedence(const ast::Expr& e) {
-  switch (e.kind) {
-    case ast::Expr::Kind::disjunction: return 1;
-    case ast::Expr::Kind::conjunction: return 2;
-    case ast::Expr::Kind::negate: return 3;
-    case ast::Expr::Kind::compare: return 4;
-    default: return 5;
-  }
+  using K = ast::Expr::Kind;
+  if (e.kind == K::disjunction) return 1;
+  if (e.kind == K::conjunction) return 2;
+  if (e.kind == K::negate) return 3;
+  return e.kind == K::compare ? 4 : 5;
+}
+
+std::string expr_text(const ast::Expr& e, int min_precedence);
+
+std::string expr_body(const ast::Expr& e) {
+  using K = ast::Expr::Kind;
+  auto join = [&](const char* separator, int operand_precedence) {
+    std::string s;
+    for (const auto& a : e.args)
+      s += (s.empty() ? "" : separator) + expr_text(*a, operand_precedence);
+    return s;
+  };
+  if (e.kind == K::number) return number_text(e.number);
+  if (e.kind == K::name) return e.name.text;
+  if (e.kind == K::call) return e.name.text + "(" + join(", ", 1) + ")";
+  if (e.kind == K::negate) return "not " + expr_text(*e.args.at(0), 3);
+  if (e.kind == K::conjunction) return join(" and ", 3);
+  if (e.kind == K::disjunction) return join(" or ", 2);
+  return expr_text(*e.args.at(0), 5) + " " + e.op + " " + expr_text(*e.args.at(1), 5);
 }
 
 // Parentheses only where the grammar needs them to rebuild the same tree: a nested `and` in an
 // `and` keeps them too, because the compiled program follows the tree's shape.
 std::string expr_text(const ast::Expr& e, int min_precedence) {
-  auto join = [&](const char* separator, int operand_precedence) {
-    std::string s;
-    for (const auto& a : e.args) s += (s.empty() ? "" : separator) + expr_text(*a, operand_precedence);
-    return s;
-  };
-  std::string s;
-  switch (e.kind) {
-    case ast::Expr::Kind::number: s = number_text(e.number); break;
-    case ast::Expr::Kind::name: s = e.name.text; break;
-    case ast::Expr::Kind::call: s = e.name.text + "(" + join(", ", 1) + ")"; break;
-    case ast::Expr::Kind::negate: s = "not " + expr_text(*e.args.at(0), 3); break;
-    case ast::Expr::Kind::conjunction: s = join(" and ", 3); break;
-    case ast::Expr::Kind::disjunction: s = join(" or ", 2); break;
-    case ast::Expr::Kind::compare:
-      s = expr_text(*e.args.at(0), 5) + " " + e.op + " " + expr_text(*e.args.at(1), 5);
-      break;
-  }
+  const std::string s = expr_body(e);
   return precedence(e) < min_precedence ? "(" + s + ")" : s;
 }
 
 std::string value_text(const ast::Value& v) {
-  switch (v.kind) {
-    case ast::Value::Kind::number: return number_text(v.number);
-    case ast::Value::Kind::string: return quote(v.text);
-    case ast::Value::Kind::boolean: return v.boolean ? "true" : "false";
-    case ast::Value::Kind::identifier: return v.text;
-  }
-  return v.text;
+  using K = ast::Value::Kind;
+  if (v.kind == K::number) return number_text(v.number);
+  if (v.kind == K::string) return quote(v.text);
+  if (v.kind == K::boolean) return v.boolean ? "true" : "false";
+  return v.text;  // an identifier
 }
 
 bool is_space(char c) {
@@ -99,9 +90,10 @@ class Printer {
  public:
   explicit Printer(const ast::File& file)
       : file_(file), text_(file.source->text()), comments_(file.comments) {
-    std::stable_sort(comments_.begin(), comments_.end(), [](const ast::Comment& a, const ast::Comment& b) {
-      return a.range.begin.offset < b.range.begin.offset;
-    });
+    std::stable_sort(comments_.begin(), comments_.end(),
+                     [](const ast::Comment& a, const ast::Comment& b) {
+                       return a.range.begin.offset < b.range.begin.offset;
+                     });
     used_.assign(comments_.size(), false);
   }
 
@@ -116,11 +108,12 @@ class Printer {
     }
     int previous_group = -1;
     for (const ast::Item* item : order) {
-      // Groups: imports, top-level declarations, the network.
-      const int group = std::holds_alternative<ast::Import>(*item) ? 0 : std::holds_alternative<ast::Network>(*item) ? 2 : 1;
+      // Groups: imports (0), top-level declarations (1), the network (2).
+      const bool network = std::holds_alternative<ast::Network>(*item);
+      const int group = std::holds_alternative<ast::Import>(*item) ? 0 : network ? 2 : 1;
       if (previous_group != -1 && (group != previous_group || group == 2)) blank_requested_ = true;
       previous_group = group;
-      std::visit([&](const auto& node) { print_item(node, *item); }, *item);
+      std::visit([&](const auto& node) { print(node, 0); }, *item);
     }
     flush_before(text_.size() + 1, 0);
     std::string out;
@@ -193,8 +186,8 @@ class Printer {
       } else if (is_space(text_[i])) {
         space = true;
       } else {
-        if (space && !out.empty() && std::string_view(";,)").find(text_[i]) == std::string_view::npos &&
-            out.back() != '(') {
+        if (space && !out.empty() &&
+            std::string_view(";,)").find(text_[i]) == std::string_view::npos && out.back() != '(') {
           out += ' ';
         }
         space = false;
@@ -221,9 +214,48 @@ class Printer {
       last_ = Last::blank;
     }
   }
+  // `text` may hold several lines (a wrapped statement); each gets the indentation.
   void push(int indent, const std::string& text, Last kind) {
-    lines_.push_back(std::string(static_cast<std::size_t>(indent) * 2, ' ') + text);
+    const std::string prefix(static_cast<std::size_t>(indent) * 2, ' ');
+    for (std::size_t begin = 0;;) {
+      const std::size_t end = text.find('\n', begin);
+      lines_.push_back(prefix + text.substr(begin, end == std::string::npos ? end : end - begin));
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
     last_ = kind;
+  }
+  // A chain `a op b op c` after `head`: on one line if it fits, else broken before `op` with
+  // the continuation lines aligned under the first operand (how the team wraps long conditions).
+  static std::string wrapped(int indent, const std::string& head,
+                             const std::vector<std::string>& operands, const std::string& op,
+                             const std::string& tail) {
+    const std::size_t margin = static_cast<std::size_t>(indent) * 2;
+    std::string one_line = head;
+    for (std::size_t i = 0; i < operands.size(); ++i)
+      one_line += (i == 0 ? "" : " " + op + " ") + operands[i];
+    if (margin + one_line.size() + tail.size() <= kWidth || operands.size() < 2)
+      return one_line + tail;
+    std::string out = head + operands[0];
+    std::size_t column = margin + out.size();
+    for (std::size_t i = 1; i < operands.size(); ++i) {
+      const std::string piece = op + " " + operands[i];
+      const std::size_t end = (i + 1 == operands.size() ? tail.size() : 0);
+      if (column + 1 + piece.size() + end <= kWidth) {
+        out += " " + piece;
+        column += 1 + piece.size();
+      } else {
+        out += "\n" + std::string(head.size(), ' ') + piece;
+        column = margin + head.size() + piece.size();
+      }
+    }
+    return out + tail;
+  }
+  static std::string wrapped(int indent, const std::string& head,
+                             const std::vector<ast::Literal>& literals) {
+    std::vector<std::string> operands;
+    for (const auto& l : literals) operands.push_back(literal_text(l));
+    return wrapped(indent, head, operands, "and", ";");
   }
   void append(const ast::Comment& c) { lines_.back() += "  " + c.text; }
   bool trails_code(const ast::Comment& c) const { return !first_on_line(c.range.begin.offset); }
@@ -250,7 +282,8 @@ class Printer {
       const ast::Comment& c = comments_[i];
       if (used_[i] || c.range.begin.offset < end) continue;
       const std::string_view gap(text_.data() + end, c.range.begin.offset - end);
-      if (gap.find('\n') == std::string_view::npos && std::all_of(gap.begin(), gap.end(), is_space)) {
+      if (gap.find('\n') == std::string_view::npos &&
+          std::all_of(gap.begin(), gap.end(), is_space)) {
         used_[i] = true;
         append(c);
       }
@@ -268,8 +301,10 @@ class Printer {
       const ast::Comment& c = comments_[i];
       if (used_[i] || c.range.begin.offset < begin || c.range.begin.offset >= end) continue;
       used_[i] = true;
-      if (trails_code(c)) inside.push_back(&c);
-      else push(indent, c.text, Last::comment);
+      if (trails_code(c))
+        inside.push_back(&c);
+      else
+        push(indent, c.text, Last::comment);
     }
     push(indent, text, kind);
     for (const ast::Comment* c : inside) append(*c);
@@ -282,54 +317,60 @@ class Printer {
     push(indent, "}", Last::code);
     trailing_after(brace + 1);
   }
-  void open_block(const SourceRange& range, const ast::Name& name, const char* keyword, int indent) {
+  void open_block(const SourceRange& range, const ast::Name& name, const char* keyword,
+                  int indent) {
     statement(range.begin.offset, past_brace(name.range.end.offset), indent,
               std::string(keyword) + " " + name.text + " {", Last::open);
   }
 
   // ---- Items.
-  void print_item(const ast::Import& import, const ast::Item& item) {
+  void print(const ast::Import& import, int indent) {
     // An import written after other items moves up, with the own-line comments just before it.
     std::size_t from = 0;
     for (const auto& other : file_.items) {
-      if (&other == &item) break;
+      if (std::get_if<ast::Import>(&other) == &import) break;
       if (!std::holds_alternative<ast::Import>(other)) {
         const std::size_t end = real_end(std::visit([](const auto& n) { return n.range; }, other));
         const std::size_t newline = text_.find('\n', end);
         from = newline == std::string::npos ? text_.size() : newline + 1;
       }
     }
-    statement(import.range.begin.offset, real_end(import.range), 0, "import " + quote(import.path) + ";",
-              Last::code, from);
+    statement(import.range.begin.offset, real_end(import.range), indent,
+              "import " + quote(import.path) + ";", Last::code, from);
   }
-  void print_item(const ast::Proposition& p, const ast::Item&) { proposition(p, 0); }
-  void print_item(const ast::Resource& r, const ast::Item&) { resource(r, 0); }
-  void print_item(const ast::Network& n, const ast::Item&) {
-    open_block(n.range, n.name, "network", 0);
+  void print(const ast::Network& n, int indent) {
+    open_block(n.range, n.name, "network", indent);
     bool previous_block = false;
     bool first = true;
     for (const auto& member : n.members) {
-      const bool block = std::holds_alternative<ast::Goal>(member) || std::holds_alternative<ast::Module>(member);
+      const bool block =
+          std::holds_alternative<ast::Goal>(member) || std::holds_alternative<ast::Module>(member);
       if (!first && (block || previous_block)) blank_requested_ = true;
       first = false;
       previous_block = block;
-      std::visit([&](const auto& m) { print_member(m); }, member);
+      std::visit([&](const auto& m) { print(m, indent + 1); }, member);
     }
-    close_block(closing_brace(n.range), 0);
+    close_block(closing_brace(n.range), indent);
   }
 
-  void print_member(const ast::ParamsBlock& p) { params(p, 1); }
-  void print_member(const ast::Resource& r) { resource(r, 1); }
-  void print_member(const ast::Proposition& p) { proposition(p, 1); }
-  void print_member(const ast::Goal& g) { goal(g, 1); }
-  void print_member(const ast::Module& m) { module(m, 1); }
-
-  void proposition(const ast::Proposition& p, int indent) {
-    std::string text = "proposition " + p.name.text;
-    if (p.definition) text += " = " + expr_text(*p.definition, 1);
-    statement(p.range.begin.offset, real_end(p.range), indent, text + ";");
+  void print(const ast::Proposition& p, int indent) {
+    std::string text = "proposition " + p.name.text + ";";
+    if (const ast::Expr* e = p.definition.get()) {
+      // A top-level `and` or `or` chain may wrap; anything else stays on one line.
+      const bool chain =
+          e->kind == ast::Expr::Kind::conjunction || e->kind == ast::Expr::Kind::disjunction;
+      std::vector<std::string> operands;
+      if (chain) {
+        for (const auto& a : e->args) operands.push_back(expr_text(*a, precedence(*e) + 1));
+      } else {
+        operands.push_back(expr_text(*e, 1));
+      }
+      text = wrapped(indent, "proposition " + p.name.text + " = ", operands,
+                     e->kind == ast::Expr::Kind::disjunction ? "or" : "and", ";");
+    }
+    statement(p.range.begin.offset, real_end(p.range), indent, text);
   }
-  void resource(const ast::Resource& r, int indent) {
+  void print(const ast::Resource& r, int indent) {
     statement(r.range.begin.offset, real_end(r.range), indent,
               "resource " + r.name.text + " units " + source_text(r.units_range) + ";");
   }
@@ -337,17 +378,20 @@ class Printer {
     return text_.substr(r.begin.offset, r.end.offset - r.begin.offset);
   }
 
-  void params(const ast::ParamsBlock& p, int indent) {
+  void print(const ast::ParamsBlock& p, int indent) {
     const std::size_t begin = p.range.begin.offset;
     const std::size_t close = closing_brace(p.range);
     std::string one_line = "params {";
-    for (const auto& a : p.assignments) one_line += " " + a.name.text + " = " + value_text(a.value) + ";";
+    for (const auto& a : p.assignments)
+      one_line += " " + a.name.text + " = " + value_text(a.value) + ";";
     one_line += p.assignments.empty() ? "}" : " }";
-    if (static_cast<std::size_t>(indent) * 2 + one_line.size() <= kWidth && !has_comment(begin, close)) {
+    if (static_cast<std::size_t>(indent) * 2 + one_line.size() <= kWidth &&
+        !has_comment(begin, close)) {
       statement(begin, close + 1, indent, one_line);
       return;
     }
-    statement(begin, past_brace(begin + std::string_view("params").size()), indent, "params {", Last::open);
+    statement(begin, past_brace(begin + std::string_view("params").size()), indent, "params {",
+              Last::open);
     for (const auto& a : p.assignments) {
       statement(a.range.begin.offset, real_end(a.range), indent + 1,
                 a.name.text + " = " + value_text(a.value) + ";");
@@ -358,7 +402,8 @@ class Printer {
   // Whether field i is the last one of its name: the tree keeps only the last value of a
   // repeated field (the checker reports the repetition).
   static bool last_of_its_name(const std::vector<std::string>& names, std::size_t i) {
-    return std::find(names.begin() + static_cast<std::ptrdiff_t>(i) + 1, names.end(), names[i]) == names.end();
+    return std::find(names.begin() + static_cast<std::ptrdiff_t>(i) + 1, names.end(), names[i]) ==
+           names.end();
   }
   void field(const SourceRange& range, int indent, const std::string& text) {
     statement(range.begin.offset, real_end(range), indent, text);
@@ -367,21 +412,26 @@ class Printer {
     field(range, indent, raw(range.begin.offset, real_end(range)));
   }
 
-  void goal(const ast::Goal& g, int indent) {
+  void print(const ast::Goal& g, int indent) {
     open_block(g.range, g.name, "goal", indent);
     for (std::size_t i = 0; i < g.field_names.size(); ++i) {
       const std::string& name = g.field_names[i];
       const SourceRange& range = g.field_ranges[i];
-      if (!last_of_its_name(g.field_names, i)) raw_field(range, indent + 1);
-      else if (name == "condition" && g.condition) field(range, indent + 1, "condition: " + literal_text(*g.condition) + ";");
-      else if (name == "relevance") field(range, indent + 1, "relevance: " + conjunction_text(g.relevance) + ";");
-      else if (name == "importance" && g.importance) field(range, indent + 1, "importance: " + number_text(*g.importance) + ";");
-      else raw_field(range, indent + 1);
+      if (!last_of_its_name(g.field_names, i))
+        raw_field(range, indent + 1);
+      else if (name == "condition" && g.condition)
+        field(range, indent + 1, "condition: " + literal_text(*g.condition) + ";");
+      else if (name == "relevance")
+        field(range, indent + 1, wrapped(indent + 1, "relevance: ", g.relevance));
+      else if (name == "importance" && g.importance)
+        field(range, indent + 1, "importance: " + number_text(*g.importance) + ";");
+      else
+        raw_field(range, indent + 1);
     }
     close_block(closing_brace(g.range), indent);
   }
 
-  void module(const ast::Module& m, int indent) {
+  void print(const ast::Module& m, int indent) {
     open_block(m.range, m.name, "module", indent);
     std::size_t effect = 0;
     for (std::size_t i = 0; i < m.field_names.size(); ++i) {
@@ -390,12 +440,15 @@ class Printer {
       const bool last = last_of_its_name(m.field_names, i);
       if (name == "effect" && effect < m.effects.size()) {
         const ast::Effect& e = m.effects[effect++];
-        field(range, indent + 1, "effect: " + literal_text(e.literal) + " " + number_text(e.expectation) + ";");
+        field(range, indent + 1,
+              "effect: " + literal_text(e.literal) + " " + number_text(e.expectation) + ";");
       } else if (name == "uses") {
         // Every `uses` field adds to one list; a field's uses are those inside its range.
         std::string list;
         for (const auto& u : m.uses) {
-          if (u.resource.range.begin.offset < range.begin.offset || u.resource.range.begin.offset >= range.end.offset) continue;
+          if (u.resource.range.begin.offset < range.begin.offset ||
+              u.resource.range.begin.offset >= range.end.offset)
+            continue;
           list += (list.empty() ? "" : ", ") + u.resource.text + " " + source_text(u.units_range);
         }
         field(range, indent + 1, "uses: " + list + ";");
@@ -404,9 +457,9 @@ class Printer {
       } else if (name == "skill" && m.skill) {
         field(range, indent + 1, "skill: " + m.skill->text + ";");
       } else if (name == "pre") {
-        field(range, indent + 1, "pre: " + conjunction_text(m.pre) + ";");
+        field(range, indent + 1, wrapped(indent + 1, "pre: ", m.pre));
       } else if (name == "params" && m.params) {
-        params(*m.params, indent + 1);
+        print(*m.params, indent + 1);
       } else {
         raw_field(range, indent + 1);
       }

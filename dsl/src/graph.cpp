@@ -17,8 +17,10 @@ std::string escape(const std::string& s) {
   std::string out;
   for (const char c : s) {
     if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') out += "\\n";
-    else out += c;
+    if (c == '\n')
+      out += "\\n";
+    else
+      out += c;
   }
   return out;
 }
@@ -40,8 +42,9 @@ std::string number(double value) {
 }
 
 std::string literal(const Network& net, const Literal& l) {
-  const std::string name =
-      l.proposition < net.propositions.size() ? net.propositions[l.proposition].name : fmt::format("#{}", l.proposition);
+  const std::string name = l.proposition < net.propositions.size()
+                               ? net.propositions[l.proposition].name
+                               : fmt::format("#{}", l.proposition);
   return (l.negated ? "not " : "") + name;
 }
 
@@ -100,15 +103,18 @@ std::string to_dot(const Network& net) {
     }
   }
 
-  out += "\n  // Module links: successor (solid grey, the effect is the other's precondition) and\n"
-         "  // conflictor (dashed, the effect undoes it); the tooltip names the precondition.\n";
+  out +=
+      "\n  // Module links: successor (solid grey, the effect is the other's precondition) and\n"
+      "  // conflictor (dashed, the effect undoes it); the tooltip names the precondition.\n";
   for (Index k = 0; module_links && k < net.modules.size(); ++k) {
     for (Index i = net.module_link_begin[k]; i < net.module_link_begin[k + 1]; ++i) {
       const ModuleLink& link = net.module_links.at(i);
-      out += fmt::format("  {} -> {} [label={}, tooltip={}, {}];\n", module_id(net, k), module_id(net, link.source),
-                         quoted(number(link.expectation)), quoted(literal(net, link.precondition)),
-                         link.conflictor ? "style=dashed, color=gray30, fontcolor=gray30, arrowhead=tee"
-                                         : "color=gray50, fontcolor=gray50");
+      out += fmt::format("  {} -> {} [label={}, tooltip={}, {}];\n", module_id(net, k),
+                         module_id(net, link.source), quoted(number(link.expectation)),
+                         quoted(literal(net, link.precondition)),
+                         link.conflictor
+                             ? "style=dashed, color=gray30, fontcolor=gray30, arrowhead=tee"
+                             : "color=gray50, fontcolor=gray50");
     }
   }
   out += "}\n";

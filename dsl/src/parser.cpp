@@ -119,7 +119,42 @@ using selector = p::parse_tree::selector<
         g::relevance_n, g::importance_n, g::goal_n, g::skill_n, g::pre_n, g::effect_n, g::use_n,
         g::uses_n, g::module_n, g::network_n, g::import_n>>;
 
-using Node = p::parse_tree::node;
+// Parse-tree nodes are created for every attempt of a selected rule and most are thrown away on
+// backtracking; recycling their memory through a free list halves the cost of a parse.
+struct Node : p::parse_tree::basic_node<Node> {
+  static void* operator new(std::size_t size) {
+    auto& pool = free_list();
+    if (size == sizeof(Node) && !pool.empty()) {
+      void* block = pool.back();
+      pool.pop_back();
+      return block;
+    }
+    return ::operator new(size);
+  }
+  static void operator delete(void* block, std::size_t size) noexcept {
+    auto& pool = free_list();
+    if (size == sizeof(Node) && pool.size() < 4096) {
+      try {
+        pool.push_back(block);
+        return;
+      } catch (...) {
+      }
+    }
+    ::operator delete(block);
+  }
+
+ private:
+  struct Pool {
+    std::vector<void*> blocks;
+    ~Pool() {
+      for (void* b : blocks) ::operator delete(b);
+    }
+  };
+  static std::vector<void*>& free_list() {
+    thread_local Pool pool;
+    return pool.blocks;
+  }
+};
 
 // ---- Parse tree -> syntax tree ------------------------------------------------------------
 class Builder {
@@ -127,9 +162,11 @@ class Builder {
   Builder(const SourceFilePtr& source, Diagnostics& diagnostics)
       : source_(source), diagnostics_(diagnostics) {}
 
-  SourceRange range(const Node& n) const {
-    return {source_->position(n.begin().byte), source_->position(n.end().byte)};
+  // PEGTL tracks lines and columns eagerly; no need to search the line table per node.
+  static SourcePos pos(const p::internal::iterator& it) {
+    return {static_cast<int>(it.line), static_cast<int>(it.column), it.byte};
   }
+  SourceRange range(const Node& n) const { return {pos(n.m_begin), pos(n.m_end)}; }
   ast::Name name(const Node& n) const { return {n.string(), range(n)}; }
 
   ast::Number number(const Node& n) {
@@ -428,7 +465,7 @@ ast::File parse(const SourceFilePtr& source, Diagnostics& diagnostics) {
   p::memory_input in(source->text(), source->name());
   std::unique_ptr<Node> root;
   try {
-    root = p::parse_tree::parse<g::file, selector, p::nothing, control>(in, state);
+    root = p::parse_tree::parse<g::file, Node, selector, p::nothing, control>(in, state);
   } catch (const p::parse_error& e) {
     // Only reachable if recovery itself failed; the position is already recorded.
     if (diagnostics.error_count() == errors_before) {

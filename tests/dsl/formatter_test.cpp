@@ -3,6 +3,9 @@
 // syntax errors are refused.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,7 +20,8 @@ namespace {
 std::string formatted(const std::string& text) {
   Diagnostics diagnostics;
   const auto out = format_text(text, "test.ebn", diagnostics);
-  EXPECT_TRUE(out.has_value()) << (diagnostics.items().empty() ? "" : render(diagnostics.items()[0]));
+  EXPECT_TRUE(out.has_value()) << (diagnostics.items().empty() ? ""
+                                                               : render(diagnostics.items()[0]));
   return out.value_or("");
 }
 
@@ -184,13 +188,15 @@ proposition g = x and y or not z;
 
 TEST(Formatter, NumbersAndStringsAsWritten) {
   const std::string messy =
-      "network n { params { a = 1.50; b = 1e-3 s; c = 0.5m/s; d = \"tab\\there\"; e = \"\\q\"; f = 007; } "
+      "network n { params { a = 1.50; b = 1e-3 s; c = 0.5m/s; d = \"tab\\there\"; e = \"\\q\"; f = "
+      "007; } "
       "resource r units 02; }\n";
-  EXPECT_EQ(formatted(messy),
-            "network n {\n"
-            "  params { a = 1.50; b = 1e-3 s; c = 0.5 m/s; d = \"tab\\there\"; e = \"q\"; f = 007; }\n"
-            "  resource r units 02;\n"
-            "}\n");
+  EXPECT_EQ(
+      formatted(messy),
+      "network n {\n"
+      "  params { a = 1.50; b = 1e-3 s; c = 0.5 m/s; d = \"tab\\there\"; e = \"q\"; f = 007; }\n"
+      "  resource r units 02;\n"
+      "}\n");
 }
 
 // 100 columns is the limit for a one-line params block, indentation included.
@@ -208,6 +214,42 @@ TEST(Formatter, ParamsBlockOnOneLineOnlyIfItFits) {
   EXPECT_EQ(formatted("network n { params { a = 1; # why\n } }"),
             "network n {\n  params {\n    a = 1;  # why\n  }\n}\n");
   EXPECT_EQ(formatted("network n { params { } }"), "network n {\n  params {}\n}\n");
+}
+
+// Past 100 columns a condition or a top-level `and`/`or` chain breaks before the operator, the
+// continuation aligned under the first operand; a trailing comment goes after the last line.
+TEST(Formatter, LongChainsWrapBeforeTheOperator) {
+  const std::string messy = R"ebn(network n {
+  proposition opponent_behind_ball = ramp_down(opponent.ball_distance, 1.0 m, 2.0 m) and not opponent_owns_ball and x;
+  proposition either = very_long_proposition_name_one or very_long_proposition_name_two or (short and other);
+  goal g { condition: a; relevance: role_active and not opponent_owns_ball and ball_in_own_half and not very_long_name; }
+  module M {
+    skill: S;
+    pre: ball_seen and not ball_close and not have_ball and not speed_crucial and not stalled and
+      not long_in_penalty_area and not x;  # why
+  }
+}
+)ebn";
+  const std::string expected = R"ebn(network n {
+  proposition opponent_behind_ball = ramp_down(opponent.ball_distance, 1.0 m, 2.0 m)
+                                     and not opponent_owns_ball and x;
+  proposition either = very_long_proposition_name_one or very_long_proposition_name_two
+                       or short and other;
+
+  goal g {
+    condition: a;
+    relevance: role_active and not opponent_owns_ball and ball_in_own_half and not very_long_name;
+  }
+
+  module M {
+    skill: S;
+    pre: ball_seen and not ball_close and not have_ball and not speed_crucial and not stalled
+         and not long_in_penalty_area and not x;  # why
+  }
+}
+)ebn";
+  EXPECT_EQ(formatted(messy), expected);
+  EXPECT_EQ(formatted(expected), expected);
 }
 
 TEST(Formatter, CommentsStayWithTheirStatements) {
@@ -245,18 +287,22 @@ importance: 1;  relevance: x;  # after relevance
 }
 
 TEST(Formatter, ImportsComeFirstInTheOrderWritten) {
-  const std::string messy = "import \"b.ebn\";\nproposition p;  # about p\n# about a\nimport \"a.ebn\";\n";
-  EXPECT_EQ(formatted(messy), "import \"b.ebn\";\n# about a\nimport \"a.ebn\";\n\nproposition p;  # about p\n");
+  const std::string messy =
+      "import \"b.ebn\";\nproposition p;  # about p\n# about a\nimport \"a.ebn\";\n";
+  EXPECT_EQ(formatted(messy),
+            "import \"b.ebn\";\n# about a\nimport \"a.ebn\";\n\nproposition p;  # about p\n");
 }
 
 // The tree keeps only the last of a repeated field; the formatter still loses none of them.
 TEST(Formatter, RepeatedFieldsAreKept) {
   const std::string messy =
-      "network n { goal g { condition: a; condition:  b ; } module M { skill: S; skill: T; uses: body 1; "
+      "network n { goal g { condition: a; condition:  b ; } module M { skill: S; skill: T; uses: "
+      "body 1; "
       "uses: r 2, s 3; params { x = 1; } params { y = 2; } } }\n";
   EXPECT_EQ(formatted(messy),
             "network n {\n  goal g {\n    condition: a;\n    condition: b;\n  }\n\n  module M {\n"
-            "    skill: S;\n    skill: T;\n    uses: body 1;\n    uses: r 2, s 3;\n    params { x = 1; }\n"
+            "    skill: S;\n    skill: T;\n    uses: body 1;\n    uses: r 2, s 3;\n    params { x "
+            "= 1; }\n"
             "    params { y = 2; }\n  }\n}\n");
 }
 
@@ -286,9 +332,11 @@ INSTANTIATE_TEST_SUITE_P(
         "# c\n\n\n\nnetwork n { # x\n\n\n  # y\n\n  proposition a; # z\n\n\n}\n\n\n# end\n",
         "network n { proposition p = not (a and b) and (c < 1 m) and f(x, (y < z)); }",
         "network n { proposition p = a or (b or c) and not (d or e); }",
-        "network n { params { a = 1; # why\n b = \"s\"; } module m { params { x = 1; } # after\n } }",
+        "network n { params { a = 1; # why\n b = \"s\"; } module m { params { x = 1; } # after\n } "
+        "}",
         "network n { goal g # header comment\n { condition: # inside\n a; } }",
-        "proposition a; # ta\n# before import\nimport \"x.ebn\"; # after import\nresource r units 2;\n"));
+        "proposition a; # ta\n# before import\nimport \"x.ebn\"; # after import\nresource r units "
+        "2;\n"));
 
 // ---- Formatting changes layout only: the formatted file compiles to the same network.
 
@@ -297,7 +345,8 @@ void expect_same_network(const Network& a, const Network& b) {
   for (std::size_t i = 0; i < a.propositions.size(); ++i) {
     EXPECT_EQ(a.propositions[i].name, b.propositions[i].name);
     EXPECT_EQ(a.propositions[i].input, b.propositions[i].input);
-    ASSERT_EQ(a.propositions[i].program.size(), b.propositions[i].program.size()) << a.propositions[i].name;
+    ASSERT_EQ(a.propositions[i].program.size(), b.propositions[i].program.size())
+        << a.propositions[i].name;
     for (std::size_t k = 0; k < a.propositions[i].program.size(); ++k) {
       EXPECT_EQ(a.propositions[i].program[k].op, b.propositions[i].program[k].op);
       EXPECT_EQ(a.propositions[i].program[k].operand, b.propositions[i].program[k].operand);
@@ -362,31 +411,63 @@ void expect_same_network(const Network& a, const Network& b) {
 TEST(Formatter, FormattedFileCompilesToTheSameNetwork) {
   const std::vector<std::string> sources = {
       kStriker,
-      // Squeezed onto few lines, with derived propositions whose programs depend on the tree's shape.
-      "network n{proposition a;proposition b;proposition c=ramp_up(ball.distance,1m,2m) and (a and b);"
+      // Squeezed onto few lines, with derived propositions whose programs depend on the tree's
+      // shape.
+      "network n{proposition a;proposition b;proposition c=ramp_up(ball.distance,1m,2m) and (a and "
+      "b);"
       "proposition d=not(a and c) and (b and not a);goal g{condition:c;importance:0.5;relevance:a;}"
       "module m{skill:s;pre:a and not b;effect:c 0.7;effect:not a 0.2;}"
       "module k{skill:t;pre:not a;effect:b 0.3;effect:d 0.9;}}",
   };
   for (const auto& source : sources) {
     const CompileResult original = compile_text(source, "original.ebn", ".");
-    ASSERT_TRUE(original.network) << (original.diagnostics.items().empty() ? "" : render(original.diagnostics.items()[0]));
+    ASSERT_TRUE(original.network) << (original.diagnostics.items().empty()
+                                          ? ""
+                                          : render(original.diagnostics.items()[0]));
     const CompileResult again = compile_text(formatted(source), "formatted.ebn", ".");
-    ASSERT_TRUE(again.network) << (again.diagnostics.items().empty() ? "" : render(again.diagnostics.items()[0]));
+    ASSERT_TRUE(again.network) << (again.diagnostics.items().empty()
+                                       ? ""
+                                       : render(again.diagnostics.items()[0]));
     EXPECT_EQ(original.diagnostics.warning_count(), again.diagnostics.warning_count());
     expect_same_network(*original.network, *again.network);
   }
 }
 
+// The networks the team ships (needs CSF_SOURCE_DIR, the source tree's root, from the build).
+TEST(Formatter, ShippedNetworksAreIdempotentAndCompileTheSame) {
+#ifndef CSF_SOURCE_DIR
+  GTEST_SKIP() << "CSF_SOURCE_DIR is not defined";
+#else
+  const std::filesystem::path directory = std::filesystem::path(CSF_SOURCE_DIR) / "networks";
+  int count = 0;
+  for (const char* name : {"field_player.ebn", "goalkeeper.ebn"}) {
+    std::ifstream in(directory / name);
+    if (!in) continue;
+    std::ostringstream text;
+    text << in.rdbuf();
+    ++count;
+    const std::string once = formatted(text.str());
+    EXPECT_EQ(formatted(once), once) << name;
+    const CompileResult original = compile_text(text.str(), name, directory);
+    const CompileResult again = compile_text(once, name, directory);
+    ASSERT_TRUE(original.network && again.network) << name;
+    expect_same_network(*original.network, *again.network);
+  }
+  EXPECT_GT(count, 0) << "no network found in " << directory;
+#endif
+}
+
 TEST(Formatter, RefusesFilesWithSyntaxErrors) {
   Diagnostics diagnostics;
-  EXPECT_FALSE(format_text("network n { proposition a = ; goal g { condition: x; } }", "bad.ebn", diagnostics));
+  EXPECT_FALSE(format_text("network n { proposition a = ; goal g { condition: x; } }", "bad.ebn",
+                           diagnostics));
   ASSERT_FALSE(diagnostics.items().empty());
   EXPECT_EQ(diagnostics.items()[0].code, "E001");
 
   // The tree recovered from the error is refused too: formatting it would delete text.
   Diagnostics more;
-  const ast::File file = parse(std::make_shared<SourceFile>("bad.ebn", "network n { module m { skill } }"), more);
+  const ast::File file =
+      parse(std::make_shared<SourceFile>("bad.ebn", "network n { module m { skill } }"), more);
   EXPECT_FALSE(file.complete);
   EXPECT_THROW(format(file), std::invalid_argument);
 }

@@ -36,7 +36,9 @@ const char* const kNetwork = R"ebn(network striker {
 
 std::string dot_of(const std::string& text) {
   const CompileResult result = compile_text(text, "striker.ebn", ".");
-  EXPECT_TRUE(result.network) << (result.diagnostics.items().empty() ? "" : render(result.diagnostics.items()[0]));
+  EXPECT_TRUE(result.network) << (result.diagnostics.items().empty()
+                                      ? ""
+                                      : render(result.diagnostics.items()[0]));
   return result.network ? to_dot(*result.network) : "";
 }
 
@@ -54,21 +56,26 @@ TEST(Graph, IsADirectedGraphWithGoalsOnTop) {
 
 TEST(Graph, GoalsAreEllipsesWithConditionImportanceAndRelevance) {
   const std::string dot = dot_of(kNetwork);
-  EXPECT_TRUE(has(dot, "\"goal:score\" [shape=ellipse, label=\"score\\ncondition: ball_in_opp_goal\\n"
-                       "importance: 1\\nrelevance: role_active\"];"))
+  EXPECT_TRUE(has(dot,
+                  "\"goal:score\" [shape=ellipse, label=\"score\\ncondition: ball_in_opp_goal\\n"
+                  "importance: 1\\nrelevance: role_active\"];"))
       << dot;
-  EXPECT_TRUE(has(dot, "\"goal:keep\" [shape=ellipse, label=\"keep\\ncondition: have_ball\\n"
-                       "importance: 0.4\\nrelevance: not role_active\"];"))
+  EXPECT_TRUE(has(dot,
+                  "\"goal:keep\" [shape=ellipse, label=\"keep\\ncondition: have_ball\\n"
+                  "importance: 0.4\\nrelevance: not role_active\"];"))
       << dot;
 }
 
 TEST(Graph, ModulesAreBoxesWithTheirPreconditions) {
   const std::string dot = dot_of(kNetwork);
-  EXPECT_TRUE(has(dot, "\"module:GetBall\" [shape=box, label=\"GetBall\\npre: ball_close and not have_ball\"];"))
+  EXPECT_TRUE(
+      has(dot,
+          "\"module:GetBall\" [shape=box, label=\"GetBall\\npre: ball_close and not have_ball\"];"))
       << dot;
   // The skill is named when it differs from the module.
-  EXPECT_TRUE(has(dot, "\"module:ShootGoal\" [shape=box, label=\"ShootGoal\\nskill: Kick\\n"
-                       "pre: have_ball and in_shoot_range\"];"))
+  EXPECT_TRUE(has(dot,
+                  "\"module:ShootGoal\" [shape=box, label=\"ShootGoal\\nskill: Kick\\n"
+                  "pre: have_ball and in_shoot_range\"];"))
       << dot;
 }
 
@@ -77,8 +84,10 @@ TEST(Graph, EffectLinksToGoalsCarryTheirStrength) {
   EXPECT_TRUE(has(dot, "  \"module:ShootGoal\" -> \"goal:score\" [label=\"0.6\"];\n")) << dot;
   EXPECT_TRUE(has(dot, "  \"module:GetBall\" -> \"goal:keep\" [label=\"0.8\"];\n")) << dot;
   // ShootGoal's `not have_ball` works against keep's condition: a protected-goal link.
-  EXPECT_TRUE(has(dot, "  \"module:ShootGoal\" -> \"goal:keep\" [label=\"0.9\", style=dashed, color=red, "
-                       "fontcolor=red];\n"))
+  EXPECT_TRUE(
+      has(dot,
+          "  \"module:ShootGoal\" -> \"goal:keep\" [label=\"0.9\", style=dashed, color=red, "
+          "fontcolor=red];\n"))
       << dot;
   EXPECT_FALSE(has(dot, "\"module:Dribble\" -> \"goal:")) << dot;
 }
@@ -86,22 +95,32 @@ TEST(Graph, EffectLinksToGoalsCarryTheirStrength) {
 TEST(Graph, SuccessorAndConflictorLinksBetweenModules) {
   const std::string dot = dot_of(kNetwork);
   // GetBall achieves have_ball, a precondition of ShootGoal and of Dribble.
-  EXPECT_TRUE(has(dot, "  \"module:GetBall\" -> \"module:ShootGoal\" [label=\"0.8\", tooltip=\"have_ball\", "
-                       "color=gray50, fontcolor=gray50];\n"))
+  EXPECT_TRUE(
+      has(dot,
+          "  \"module:GetBall\" -> \"module:ShootGoal\" [label=\"0.8\", tooltip=\"have_ball\", "
+          "color=gray50, fontcolor=gray50];\n"))
       << dot;
-  EXPECT_TRUE(has(dot, "  \"module:GetBall\" -> \"module:Dribble\" [label=\"0.8\", tooltip=\"have_ball\", "
-                       "color=gray50, fontcolor=gray50];\n"))
+  EXPECT_TRUE(
+      has(dot,
+          "  \"module:GetBall\" -> \"module:Dribble\" [label=\"0.8\", tooltip=\"have_ball\", "
+          "color=gray50, fontcolor=gray50];\n"))
       << dot;
   // ShootGoal's `not have_ball` is GetBall's precondition: a successor link too.
-  EXPECT_TRUE(has(dot, "  \"module:ShootGoal\" -> \"module:GetBall\" [label=\"0.9\", tooltip=\"not have_ball\", "
-                       "color=gray50"))
+  EXPECT_TRUE(
+      has(dot,
+          "  \"module:ShootGoal\" -> \"module:GetBall\" [label=\"0.9\", tooltip=\"not have_ball\", "
+          "color=gray50"))
       << dot;
   // ...and it undoes Dribble's precondition have_ball: a conflictor.
-  EXPECT_TRUE(has(dot, "  \"module:ShootGoal\" -> \"module:Dribble\" [label=\"0.9\", tooltip=\"have_ball\", "
-                       "style=dashed"))
+  EXPECT_TRUE(
+      has(dot,
+          "  \"module:ShootGoal\" -> \"module:Dribble\" [label=\"0.9\", tooltip=\"have_ball\", "
+          "style=dashed"))
       << dot;
-  EXPECT_TRUE(has(dot, "  \"module:Dribble\" -> \"module:ShootGoal\" [label=\"0.3\", tooltip=\"in_shoot_range\", "
-                       "style=dashed"))
+  EXPECT_TRUE(has(
+      dot,
+      "  \"module:Dribble\" -> \"module:ShootGoal\" [label=\"0.3\", tooltip=\"in_shoot_range\", "
+      "style=dashed"))
       << dot;
   EXPECT_FALSE(has(dot, "\"module:GetBall\" -> \"module:GetBall\"")) << dot;  // no self-links
 }
@@ -121,7 +140,9 @@ TEST(Graph, NamesAreEscaped) {
   build_links(net);
   const std::string dot = to_dot(net);
   EXPECT_EQ(dot.rfind("digraph \"a \\\"quoted\\\" \\\\ net\" {\n", 0), 0u) << dot;
-  EXPECT_TRUE(has(dot, "\"goal:g\\\\1\" [shape=ellipse, label=\"g\\\\1\\ncondition: p\\\"q\\nimportance: 0.5\"];"))
+  EXPECT_TRUE(has(
+      dot,
+      "\"goal:g\\\\1\" [shape=ellipse, label=\"g\\\\1\\ncondition: p\\\"q\\nimportance: 0.5\"];"))
       << dot;
   EXPECT_TRUE(has(dot, "\"module:M\\\"x\" [shape=box, label=\"M\\\"x\"];")) << dot;
   EXPECT_TRUE(has(dot, "\"module:M\\\"x\" -> \"goal:g\\\\1\" [label=\"0.25\"];")) << dot;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,13 +73,21 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.state << " -> " << c.expected;
 }
 
+// Read while the tests are being registered: a missing or broken manifest gives no cases (and
+// NetworkManifest.CoversBothNetworks fails) rather than an exception before main().
 std::vector<Case> manifest() {
   std::vector<Case> cases;
-  const json m = read_json(kStates / "expected.json");
+  json m;
+  try {
+    m = read_json(kStates / "expected.json");
+  } catch (const std::exception&) {
+    return cases;
+  }
+  if (!m.is_object()) return cases;
   for (const auto& [state, expected] : m.items()) {
     const auto slash = state.find('/');
     cases.push_back({state, slash == std::string::npos ? std::string{} : state.substr(0, slash),
-                     expected.get<std::string>()});
+                     expected.is_string() ? expected.get<std::string>() : std::string{}});
   }
   return cases;
 }
