@@ -97,6 +97,7 @@ class Checker {
     build_goals();
     build_modules();
     if (diagnostics_.has_errors()) return nullptr;
+    keep_only_what_is_read();
     build_links(*net_);
     return net_;
   }
@@ -434,6 +435,50 @@ class Checker {
     if (it != net_->features.end()) return static_cast<Index>(it - net_->features.begin());
     net_->features.push_back(name);
     return static_cast<Index>(net_->features.size() - 1);
+  }
+
+  // A shared file may define derived propositions this network never reads: do not evaluate
+  // them each cycle, and do not require their features from the world model.
+  void keep_only_what_is_read() {
+    std::vector<bool> needed(net_->propositions.size(), false);
+    std::function<void(Index)> need = [&](Index p) {
+      if (needed[p]) return;
+      needed[p] = true;
+      for (const auto& ins : net_->propositions[p].program) {
+        if (ins.op == OpCode::proposition) need(ins.operand);
+      }
+    };
+    for (const auto& g : net_->goals) {
+      need(g.condition.proposition);
+      for (const auto& l : g.relevance) need(l.proposition);
+    }
+    for (const auto& m : net_->modules) {
+      for (const auto& l : m.preconditions) need(l.proposition);
+      for (const auto& e : m.effects) need(e.literal.proposition);
+    }
+    std::vector<Index> order;
+    for (Index p : net_->evaluation_order) {
+      if (needed[p]) order.push_back(p);
+    }
+    std::vector<Index> remap(net_->features.size(), kNotFound);
+    std::vector<std::string> features;
+    for (Index p = 0; p < net_->propositions.size(); ++p) {
+      auto& program = net_->propositions[p].program;
+      if (!needed[p]) {
+        program.clear();  // never evaluated: stays 0
+        continue;
+      }
+      for (auto& ins : program) {
+        if (ins.op != OpCode::feature) continue;
+        if (remap[ins.operand] == kNotFound) {
+          remap[ins.operand] = static_cast<Index>(features.size());
+          features.push_back(net_->features[ins.operand]);
+        }
+        ins.operand = remap[ins.operand];
+      }
+    }
+    net_->evaluation_order = std::move(order);
+    net_->features = std::move(features);
   }
 
   // ---- Literals ----------------------------------------------------------------------------------

@@ -235,6 +235,26 @@ network n {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Compiler, DerivedPropositionsNobodyReadsAreNotEvaluatedAndNeedNoFeatures) {
+  const auto dir = std::filesystem::temp_directory_path() / ("csf_prune_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "shared.ebn") << "proposition near = ball.distance < 1 m;\n"
+                                       "proposition wide = goal.free_angle > 10 deg;\n"
+                                       "proposition open = wide and not near;\n";
+  const CompileResult result = compile(R"(import "shared.ebn";
+network n {
+  goal g { condition: near; }
+  module M { skill: S; effect: near 0.5; }
+}
+)",
+                                       dir);
+  ASSERT_TRUE(result.ok());
+  EXPECT_EQ(result.network->features, std::vector<std::string>{"ball.distance"});
+  ASSERT_EQ(result.network->evaluation_order.size(), 1u);
+  EXPECT_EQ(result.network->propositions[result.network->evaluation_order[0]].name, "near");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Diagnostics, E008ModuleWithoutSkillGoalWithoutCondition) {
   expect_diagnostics(R"(network n {
   proposition p;
