@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The newcomer's first command: install what is needed, build, and run the main job.
-# For now the main job lists every plugin the build made and checks the example configuration;
-# once matches exist (see the issues), it plays one.
+# For now the main job lists every plugin the build made, checks the example configuration and
+# lints the shipped behavior networks; once matches exist (see the issues), it plays one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,3 +15,5 @@ echo
 "$csf" plugins
 echo
 "$csf" config check examples/config/hello.toml
+echo
+"$csf" lint --werror networks/*.ebn
