@@ -15,7 +15,9 @@ add_library(csf_dsl SHARED
   src/action_selection.cpp
   src/network.cpp
   src/evaluate.cpp
-  src/engine.cpp)
+  src/engine.cpp
+  src/formatter.cpp
+  src/graph.cpp)
 add_library(csf::dsl ALIAS csf_dsl)
 target_include_directories(csf_dsl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -593,6 +593,7 @@ class Checker {
       }
       uses(m, module);
       std::vector<Origins::Where> param_where;
+      std::vector<Origins::Where> param_names;
       std::vector<const ast::Value*> param_values;
       if (m.params) {
         std::set<std::string> seen;
@@ -604,6 +605,7 @@ class Checker {
           }
           module.parameters.push_back(raw_parameter(a));
           param_where.push_back({main_file(), a.value.range, true});
+          param_names.push_back({main_file(), a.name.range, true});
           param_values.push_back(&a.value);
         }
       }
@@ -613,6 +615,7 @@ class Checker {
       origins_.preconditions.push_back(std::move(pre_where));
       origins_.skill.push_back(skill_where);
       origins_.parameters.push_back(std::move(param_where));
+      origins_.parameter_names.push_back(std::move(param_names));
       origins_.parameter_values.push_back(std::move(param_values));
     }
   }

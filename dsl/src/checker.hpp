@@ -23,6 +23,7 @@ struct Origins {
   std::vector<std::vector<Where>> preconditions;  // per module, per precondition
   std::vector<Where> skill;                        // per module: the skill name
   std::vector<std::vector<Where>> parameters;      // per module, per parameter: the value
+  std::vector<std::vector<Where>> parameter_names;  // per module, per parameter: its name
   std::vector<std::vector<const ast::Value*>> parameter_values;
   std::vector<bool> proposition_used;
   std::vector<bool> proposition_constant;  // derived without any input or feature below it

@@ -380,18 +380,19 @@ class Printer {
 
   void print(const ast::ParamsBlock& p, int indent) {
     const std::size_t begin = p.range.begin.offset;
+    const std::size_t open = past_brace(begin + std::string_view("params").size());
     const std::size_t close = closing_brace(p.range);
     std::string one_line = "params {";
     for (const auto& a : p.assignments)
       one_line += " " + a.name.text + " = " + value_text(a.value) + ";";
     one_line += p.assignments.empty() ? "}" : " }";
+    // A comment inside the braces needs a line of its own; one before '{' goes before the block.
     if (static_cast<std::size_t>(indent) * 2 + one_line.size() <= kWidth &&
-        !has_comment(begin, close)) {
+        !has_comment(open, close)) {
       statement(begin, close + 1, indent, one_line);
       return;
     }
-    statement(begin, past_brace(begin + std::string_view("params").size()), indent, "params {",
-              Last::open);
+    statement(begin, open, indent, "params {", Last::open);
     for (const auto& a : p.assignments) {
       statement(a.range.begin.offset, real_end(a.range), indent + 1,
                 a.name.text + " = " + value_text(a.value) + ";");

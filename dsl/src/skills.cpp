@@ -48,7 +48,8 @@ void check_skills(Network& network, const Origins& origins, const ComponentRegis
       if (spec == nullptr) {
         std::vector<std::string> names;
         for (const auto& p : type->spec.parameters()) names.push_back(p.name);
-        diagnostics.error("E007", at.file, at.range,
+        const auto& name_at = origins.parameter_names[k][i];
+        diagnostics.error("E007", name_at.file, name_at.range,
                           fmt::format("skill '{}' has no parameter '{}'{}", module.skill, raw.name,
                                       did_you_mean(raw.name, names)));
         continue;

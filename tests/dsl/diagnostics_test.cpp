@@ -2,6 +2,7 @@
 // after syntax errors, and the rendering of diagnostics.
 #include <csf/dsl/compiler.hpp>
 #include <csf/dsl/engine.hpp>
+#include <csf/registry.hpp>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -253,6 +254,60 @@ network n {
   ASSERT_EQ(result.network->evaluation_order.size(), 1u);
   EXPECT_EQ(result.network->propositions[result.network->evaluation_order[0]].name, "near");
   std::filesystem::remove_all(dir);
+}
+
+// A skill as a plugin would declare it, registered in-process.
+class Approach final : public csf::Skill {
+ public:
+  static csf::ComponentSpec describe() {
+    return csf::ComponentSpec("Approach", csf::ComponentKind::skill)
+        .parameter(csf::ParameterSpec::real("speed", 0.5, "m/s", "approach speed").range(0.1, 2.0))
+        .parameter(csf::ParameterSpec::real("distance", 30.0, "cm", "where to stop").range(0, 100))
+        .parameter(csf::ParameterSpec::integer("tries", 3, "attempts").range(1, 5))
+        .parameter(csf::ParameterSpec::enumeration("side", "left", {"left", "right"}, "side"));
+  }
+  void tick(csf::Context&) override {}
+};
+class Localizer final : public csf::Component {
+ public:
+  static csf::ComponentSpec describe() { return csf::ComponentSpec("Localizer", csf::ComponentKind::filter); }
+  void tick(csf::Context&) override {}
+};
+
+TEST(Diagnostics, E007SkillsAndParametersAgainstThePluginsDeclarations) {
+  csf::ComponentRegistry components;
+  components.add_builtin<Approach>("test");
+  components.add_builtin<Localizer>("test");
+  csf::dsl::CompileOptions options;
+  options.components = &components;
+  const CompileResult result = csf::dsl::compile_text(R"(network n {
+  proposition p;
+  goal g { condition: p; }
+  module A { skill: Aproach; effect: p 0.5; }
+  module B { skill: Localizer; effect: p 0.5; }
+  module C { skill: Approach; effect: p 0.5; params { sped = 1.0 m/s; speed = 1 m; tries = 2.5; side = up; } }
+  module D { skill: Approach; effect: p 0.5; params { speed = 5 m/s; distance = 2 m; side = right; } }
+}
+)", "test.ebn", std::filesystem::temp_directory_path(), options);
+  std::vector<Expected> expected{
+      {4, 21, "E007", "unknown skill 'Aproach'; did you mean 'Approach'?"},
+      {5, 21, "E007", "unknown skill 'Localizer' ('Localizer' is a filter component)"},
+      {6, 55, "E007", "skill 'Approach' has no parameter 'sped'; did you mean 'speed'?"},
+      {6, 79, "E007", "parameter 'speed' of skill 'Approach' is a speed (m/s), not a number with a unit"},
+      {6, 92, "E007", "parameter 'tries' of skill 'Approach' is an integer, not a plain number"},
+      {6, 104, "E004", "Approach: parameter 'side' = \"up\" is not allowed; allowed: one of {left, right}"},
+      {7, 63, "E004", "Approach: parameter 'speed' = 5 is out of range; allowed: [0.1, 2] m/s"},
+      {7, 81, "E004", "Approach: parameter 'distance' = 200 is out of range; allowed: [0, 100] cm"}};
+  const auto& items = result.diagnostics.items();
+  std::string all;
+  for (const auto& d : items) all += csf::dsl::render(d);
+  ASSERT_EQ(items.size(), expected.size()) << all;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(items[i].range.begin.line, expected[i].line) << all;
+    EXPECT_EQ(items[i].range.begin.column, expected[i].column) << all;
+    EXPECT_EQ(items[i].code, expected[i].code) << all;
+    EXPECT_EQ(items[i].message, expected[i].message) << all;
+  }
 }
 
 TEST(Diagnostics, E008ModuleWithoutSkillGoalWithoutCondition) {
