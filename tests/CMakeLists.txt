@@ -25,10 +25,13 @@ find_package(rapidcheck REQUIRED)
 add_executable(dsl_tests
   dsl/diagnostics_test.cpp
   dsl/action_selection_test.cpp
+  dsl/formatter_test.cpp
+  dsl/graph_test.cpp
   dsl/engine_test.cpp
   dsl/engine_properties_test.cpp)
 target_link_libraries(dsl_tests PRIVATE csf::dsl GTest::gtest_main GTest::gmock rapidcheck rapidcheck_gtest csf_warnings)
 target_include_directories(dsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dsl_tests PRIVATE CSF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dsl_tests DISCOVERY_MODE PRE_TEST)
 
 # The shipped networks: they compile clean and pick the skill the paper would in hand-made states.

@@ -67,6 +67,19 @@ int main(int argc, char** argv) {
                        "Plugin directory or file (repeatable): check skills and their parameters against "
                        "what the plugins declare (E007)");
 
+  csf::app::FmtOptions fmt_options;
+  auto* fmt_cmd = app.add_subcommand("fmt", "Rewrite behavior-network files (.ebn) in the canonical layout, "
+                                            "comments kept");
+  fmt_cmd->add_option("FILE", fmt_options.files, "Network files")->required();
+  fmt_cmd->add_flag("--check", fmt_options.check,
+                    "Change nothing; list the files that are not formatted and exit 1 if there are any");
+
+  csf::app::GraphOptions graph;
+  auto* graph_cmd = app.add_subcommand("graph", "Print a behavior network as Graphviz DOT: goals, modules and "
+                                                "their links with strengths (like Fig. 15 of the paper)");
+  graph_cmd->add_option("FILE", graph.file, "Network file")->required();
+  graph_cmd->add_option("-o,--output", graph.output, "Write the DOT text to this file instead of stdout");
+
   auto* ebn_cmd = app.add_subcommand("ebn", "Work with behavior networks");
   ebn_cmd->require_subcommand(1);
   csf::app::EbnEvalOptions eval;
@@ -103,6 +116,8 @@ int main(int argc, char** argv) {
     lint.format = lint_format == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
     return csf::app::lint_command(lint);
   }
+  if (fmt_cmd->parsed()) return csf::app::fmt_command(fmt_options);
+  if (graph_cmd->parsed()) return csf::app::graph_command(graph);
   if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
   if (check_cmd->parsed()) {
     check.format = to_format(check_format);

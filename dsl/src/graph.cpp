@@ -48,10 +48,20 @@ std::string literal(const Network& net, const Literal& l) {
   return (l.negated ? "not " : "") + name;
 }
 
-std::string conjunction(const Network& net, const std::vector<Literal>& literals) {
-  std::string out;
-  for (const auto& l : literals) out += (out.empty() ? "" : " and ") + literal(net, l);
-  return out;
+// A long conjunction as several label lines of about `width` characters, so boxes stay narrow.
+void add_conjunction(std::vector<std::string>& lines, const Network& net, const std::string& head,
+                     const std::vector<Literal>& literals, std::size_t width = 40) {
+  std::string line = head;
+  for (std::size_t i = 0; i < literals.size(); ++i) {
+    const std::string piece = (i == 0 ? "" : "and ") + literal(net, literals[i]);
+    if (i > 0 && line.size() + 1 + piece.size() > width) {
+      lines.push_back(line);
+      line = piece;
+    } else {
+      line += (i == 0 ? "" : " ") + piece;
+    }
+  }
+  lines.push_back(line);
 }
 
 // Node ids carry their kind, so a goal and a module can never be mixed up in an edge list.
@@ -75,7 +85,7 @@ std::string to_dot(const Network& net) {
     const Goal& goal = net.goals[g];
     std::vector<std::string> lines{goal.name, "condition: " + literal(net, goal.condition),
                                    "importance: " + number(goal.importance)};
-    if (!goal.relevance.empty()) lines.push_back("relevance: " + conjunction(net, goal.relevance));
+    if (!goal.relevance.empty()) add_conjunction(lines, net, "relevance: ", goal.relevance);
     out += fmt::format("    {} [shape=ellipse, label={}];\n", goal_id(net, g), label(lines));
   }
   out += "  }\n";
@@ -85,7 +95,7 @@ std::string to_dot(const Network& net) {
     const Module& m = net.modules[k];
     std::vector<std::string> lines{m.name};
     if (!m.skill.empty() && m.skill != m.name) lines.push_back("skill: " + m.skill);
-    if (!m.preconditions.empty()) lines.push_back("pre: " + conjunction(net, m.preconditions));
+    if (!m.preconditions.empty()) add_conjunction(lines, net, "pre: ", m.preconditions);
     out += fmt::format("  {} [shape=box, label={}];\n", module_id(net, k), label(lines));
   }
 

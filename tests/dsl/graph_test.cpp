@@ -79,6 +79,19 @@ TEST(Graph, ModulesAreBoxesWithTheirPreconditions) {
       << dot;
 }
 
+TEST(Graph, LongPreconditionsSpanSeveralLabelLines) {
+  const std::string dot = dot_of(
+      "network n { proposition ball_seen; proposition have_ball; proposition stalled; proposition "
+      "long_in_penalty_area; proposition x; goal g { condition: x; }\n"
+      "module GoToBall { skill: S; pre: ball_seen and not have_ball and not stalled and not "
+      "long_in_penalty_area; effect: x 0.5; } }");
+  // About 40 characters a line; the module's skill is named as it differs from the module.
+  EXPECT_TRUE(has(dot,
+                  "label=\"GoToBall\\nskill: S\\npre: ball_seen and not have_ball\\nand not stalled"
+                  "\\nand not long_in_penalty_area\"];"))
+      << dot;
+}
+
 TEST(Graph, EffectLinksToGoalsCarryTheirStrength) {
   const std::string dot = dot_of(kNetwork);
   EXPECT_TRUE(has(dot, "  \"module:ShootGoal\" -> \"goal:score\" [label=\"0.6\"];\n")) << dot;
