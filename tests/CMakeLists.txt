@@ -64,3 +64,8 @@ add_test(NAME packaging.install_and_build_hello_skill
     -DSANITIZE=${CSF_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/install_and_build_example.cmake)
 set_tests_properties(packaging.install_and_build_hello_skill PROPERTIES TIMEOUT 600 LABELS packaging)
+
+# The shipped networks stay in the canonical layout.
+file(GLOB CSF_SHIPPED_NETWORKS ${PROJECT_SOURCE_DIR}/networks/*.ebn)
+add_test(NAME networks.formatted COMMAND csf fmt --check ${CSF_SHIPPED_NETWORKS})
+add_test(NAME networks.lint_clean COMMAND csf lint --werror ${CSF_SHIPPED_NETWORKS})
