@@ -23,13 +23,18 @@ target_link_libraries(dsl_bench PRIVATE csf::dsl benchmark::benchmark_main csf_w
 target_compile_definitions(dsl_bench PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 set_target_properties(dsl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE csf::sim benchmark::benchmark_main csf_warnings)
+set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
 # build/<preset>/bench/kernel_bench.json.
 add_custom_target(bench
   COMMAND kernel_bench --benchmark_format=json
                        --benchmark_out=${CMAKE_BINARY_DIR}/bench/kernel_bench.json
   COMMAND dsl_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/dsl_bench.json
-  DEPENDS kernel_bench bench_plugin dsl_bench
+  COMMAND sim_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/sim_bench.json
+  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
   USES_TERMINAL

@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # behavior-network language
   tao-pegtl-dev
+  # simulator
+  libbox2d-dev
   # tests, property tests, benchmarks, fuzzing (clang with libFuzzer's runtime)
   googletest libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev clang libclang-rt-14-dev
 )

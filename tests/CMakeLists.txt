@@ -69,3 +69,9 @@ set_tests_properties(packaging.install_and_build_hello_skill PROPERTIES TIMEOUT 
 file(GLOB CSF_SHIPPED_NETWORKS ${PROJECT_SOURCE_DIR}/networks/*.ebn)
 add_test(NAME networks.formatted COMMAND csf fmt --check ${CSF_SHIPPED_NETWORKS})
 add_test(NAME networks.lint_clean COMMAND csf lint --werror ${CSF_SHIPPED_NETWORKS})
+
+# The simulated world: field, ball, robots, kicker and flippers under Box2D.
+add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.cpp)
+target_link_libraries(sim_tests PRIVATE csf::sim GTest::gtest_main csf_warnings)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(sim_tests DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,22 @@
+# csf::sim — the simulated world (issue 4): field, walls/poles, ball and robots under Box2D.
+# Static: it is linked into the csf command and the tests, never loaded as a plugin. Box2D stays
+# a private dependency: no public header includes it.
+find_package(box2d REQUIRED)
+
+add_library(csf_sim STATIC
+  src/field.cpp
+  src/drive.cpp
+  src/validate.cpp
+  src/world_build.cpp
+  src/ball_handling.cpp
+  src/world.cpp
+)
+add_library(csf::sim ALIAS csf_sim)
+target_include_directories(csf_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(csf_sim PUBLIC cxx_std_20)
+target_link_libraries(csf_sim
+  PUBLIC csf::kernel
+  PRIVATE box2d::box2d fmt::fmt csf_warnings)
+set_target_properties(csf_sim PROPERTIES EXPORT_NAME sim)
