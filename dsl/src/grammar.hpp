@@ -69,7 +69,12 @@ struct conjunction_n : p::seq<literal_n, p::star<tok<kw_and>, p::must<literal_n>
 struct expr;
 struct paren : p::seq<sym<'('>, p::must<expr>, p::must<sym<')'>>> {};
 struct call_n : p::seq<tok<ident_n>, sym<'('>, p::opt<expr, p::star<sym<','>, p::must<expr>>>, p::must<sym<')'>>> {};
-struct primary : p::sor<paren, call_n, tok<number_n>, tok<dotted_n>> {};
+// Lookahead before each alternative: a parse-tree node is only created for the one that applies
+// (creating and discarding nodes for failed alternatives dominated the parse time).
+template <class Lookahead, class Rule>
+struct when : p::seq<p::at<Lookahead>, Rule> {};
+struct primary : p::sor<paren, when<p::seq<p::identifier, sep, p::one<'('>>, call_n>,
+                        when<p::sor<p::digit, p::one<'-'>>, tok<number_n>>, tok<dotted_n>> {};
 struct compare_op_n : p::sor<TAO_PEGTL_STRING("<="), TAO_PEGTL_STRING(">="), p::one<'<'>, p::one<'>'>> {};
 struct compare_n : p::seq<primary, p::opt<tok<compare_op_n>, p::must<primary>>> {};
 struct negate_n;
@@ -108,7 +113,8 @@ struct proposition_n : p::seq<tok<kw_proposition>, p::must<tok<ident_n>>, p::opt
 struct condition_n : p::seq<tok<kw_condition>, p::must<sym<':'>>, p::must<literal_n>, semi> {};
 struct relevance_n : p::seq<tok<kw_relevance>, p::must<sym<':'>>, p::must<conjunction_n>, semi> {};
 struct importance_n : p::seq<tok<kw_importance>, p::must<sym<':'>>, p::must<tok<number_n>>, semi> {};
-struct goal_field : p::sor<condition_n, relevance_n, importance_n> {};
+struct goal_field : p::sor<when<kw_condition, condition_n>, when<kw_relevance, relevance_n>,
+                           when<kw_importance, importance_n>> {};
 struct goal_n : p::seq<tok<kw_goal>, p::must<tok<ident_n>>, p::must<sym<'{'>>,
                        p::star<p::not_at<p::one<'}'>>, recovering<p::must<goal_field>>>, p::must<sym<'}'>>> {};
 
@@ -117,16 +123,19 @@ struct pre_n : p::seq<tok<kw_pre>, p::must<sym<':'>>, p::must<conjunction_n>, se
 struct effect_n : p::seq<tok<kw_effect>, p::must<sym<':'>>, p::must<literal_n>, p::must<tok<number_n>>, semi> {};
 struct use_n : p::seq<p::must<tok<ident_n>>, p::must<tok<integer_n>>> {};
 struct uses_n : p::seq<tok<kw_uses>, p::must<sym<':'>>, use_n, p::star<sym<','>, use_n>, semi> {};
-struct module_field : p::sor<skill_n, pre_n, effect_n, uses_n, params_n> {};
+struct module_field : p::sor<when<kw_skill, skill_n>, when<kw_pre, pre_n>, when<kw_effect, effect_n>,
+                             when<kw_uses, uses_n>, when<kw_params, params_n>> {};
 struct module_n : p::seq<tok<kw_module>, p::must<tok<ident_n>>, p::must<sym<'{'>>,
                          p::star<p::not_at<p::one<'}'>>, recovering<p::must<module_field>>>, p::must<sym<'}'>>> {};
 
-struct member : p::sor<params_n, resource_n, proposition_n, goal_n, module_n> {};
+struct member : p::sor<when<kw_params, params_n>, when<kw_resource, resource_n>,
+                       when<kw_proposition, proposition_n>, when<kw_goal, goal_n>, when<kw_module, module_n>> {};
 struct network_n : p::seq<tok<kw_network>, p::must<tok<ident_n>>, p::must<sym<'{'>>,
                           p::star<p::not_at<p::one<'}'>>, recovering<p::must<member>>>, p::must<sym<'}'>>> {};
 
 struct import_n : p::seq<tok<kw_import>, p::must<tok<string_n>>, semi> {};
-struct item : p::sor<import_n, proposition_n, resource_n, network_n> {};
+struct item : p::sor<when<kw_import, import_n>, when<kw_proposition, proposition_n>,
+                     when<kw_resource, resource_n>, when<kw_network, network_n>> {};
 struct file : p::seq<sep,
                      p::star<p::not_at<p::eof>,
                              p::sor<p::try_catch<p::must<item>>, recover_statement, recover_brace>>,
