@@ -1,12 +1,15 @@
-// Simulator throughput: simulated seconds per wall second, physics only (no player software, no
-// sensor models yet), one core. Eight robots (4 against 4, the opponents omnidirectional) drive
-// scripted commands through a kick-off on the 2001 field while the ball is pushed, held and
-// kicked. The counter sim_s_per_wall_s is the number to watch; issue 4 asks for ≥ 1000.
+// Simulator throughput: simulated seconds per wall second, one core, no player software. Eight
+// robots (4 against 4, the opponents omnidirectional) drive scripted commands through a kick-off
+// on the 2001 field while the ball is pushed, held and kicked: physics alone, and physics with
+// every robot's sensors (laser scan, ball percept, odometry) read every control cycle. The
+// counter sim_s_per_wall_s is the number to watch; issue 4 asks for ≥ 1000.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
+#include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 
 namespace {
@@ -52,11 +55,61 @@ void run(benchmark::State& state, csf::sim::Boundary boundary) {
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
+// Physics plus the sensor models: every cycle each robot gets its command, then a laser scan
+// (361 beams), a ball percept and odometry are computed for each of the 8 robots, with the
+// default noise.
+void run_with_sensors(benchmark::State& state, csf::sim::Boundary boundary) {
+  csf::sim::World world(kick_off(boundary));
+  csf::sim::SensorSuite sensors(world, csf::sim::SensorConfig{}, 2002);
+  int cycle = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    for (int r = 0; r < world.robot_count(); ++r) world.set_command(r, scripted(r, cycle));
+    world.step_cycle();
+    const csf::TimePoint now{std::chrono::milliseconds(100LL * cycle)};
+    for (int r = 0; r < world.robot_count(); ++r) {
+      const auto scan = sensors.laser(r, now);
+      const auto ball = sensors.ball(r, now);
+      const auto odometry = sensors.odometry(r, now);
+      sink += scan.ranges[180] + ball.range + odometry.pose.x;
+    }
+    ++cycle;
+  }
+  benchmark::DoNotOptimize(sink);
+  const double simulated = cycle * world.config().control_period_s;
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+// One laser scan of one robot among the 8 of the kick-off (no physics): the ray caster's cost.
+void laser_scan(benchmark::State& state, csf::sim::Boundary boundary) {
+  csf::sim::World world(kick_off(boundary));
+  csf::sim::SensorSuite sensors(world, csf::sim::SensorConfig{}, 2002);
+  int robot = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    sink += sensors.laser(robot, csf::TimePoint{}).ranges[180];
+    robot = (robot + 1) % world.robot_count();
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
 void BM_Sim8Robots_Walls2001(benchmark::State& state) {
   run(state, csf::sim::Boundary::walls);
 }
 void BM_Sim8Robots_Poles2002(benchmark::State& state) {
   run(state, csf::sim::Boundary::poles);
+}
+void BM_LaserScan_Walls2001(benchmark::State& state) {
+  laser_scan(state, csf::sim::Boundary::walls);
+}
+void BM_LaserScan_Poles2002(benchmark::State& state) {
+  laser_scan(state, csf::sim::Boundary::poles);
+}
+void BM_Sim8RobotsSensors_Walls2001(benchmark::State& state) {
+  run_with_sensors(state, csf::sim::Boundary::walls);
+}
+void BM_Sim8RobotsSensors_Poles2002(benchmark::State& state) {
+  run_with_sensors(state, csf::sim::Boundary::poles);
 }
 
 }  // namespace
@@ -64,3 +117,9 @@ void BM_Sim8Robots_Poles2002(benchmark::State& state) {
 // One iteration is one 100 ms control cycle (10 physics steps).
 BENCHMARK(BM_Sim8Robots_Walls2001)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Sim8Robots_Poles2002)->UseRealTime()->MinTime(2.0);
+// The same with all sensors of all 8 robots read every cycle.
+BENCHMARK(BM_Sim8RobotsSensors_Walls2001)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_Sim8RobotsSensors_Poles2002)->UseRealTime()->MinTime(2.0);
+// One iteration is one scan of 361 beams.
+BENCHMARK(BM_LaserScan_Walls2001);
+BENCHMARK(BM_LaserScan_Poles2002);

@@ -13,6 +13,8 @@ packages=(
   tao-pegtl-dev
   # simulator
   libbox2d-dev
+  # pictures of the simulated world (PNG and SVG)
+  libcairo2-dev
   # tests, property tests, benchmarks, fuzzing (clang with libFuzzer's runtime)
   googletest libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev clang libclang-rt-14-dev
 )

@@ -10,6 +10,11 @@ add_library(csf_sim STATIC
   src/world_build.cpp
   src/ball_handling.cpp
   src/world.cpp
+  src/scenario_parse.cpp
+  src/scenario_sections.cpp
+  src/scenario_run.cpp
+  src/json_lines.cpp
+  src/channel.cpp
 )
 add_library(csf::sim ALIAS csf_sim)
 target_include_directories(csf_sim PUBLIC
@@ -20,3 +25,27 @@ target_link_libraries(csf_sim
   PUBLIC csf::kernel
   PRIVATE box2d::box2d fmt::fmt csf_warnings)
 set_target_properties(csf_sim PROPERTIES EXPORT_NAME sim)
+
+# Sensor models (laser, ball sensor, odometry): see include/csf/sim/sensors.hpp.
+target_sources(csf_sim PRIVATE
+  src/sensor_suite.cpp
+  src/sensor_random.cpp
+  src/sensor_validate.cpp
+  src/sensor_geometry.cpp
+  src/sensor_laser.cpp
+  src/sensor_ball.cpp
+  src/sensor_odometry.cpp
+)
+
+# The referee: kick-off, goals, halves, the 10-second rule, dropped balls.
+target_sources(csf_sim PRIVATE
+  src/referee.cpp
+)
+
+# Pictures (Cairo, private: no public header includes it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_sources(csf_sim PRIVATE
+  src/render.cpp
+)
+target_link_libraries(csf_sim PRIVATE PkgConfig::CAIRO)

@@ -41,7 +41,7 @@ target_compile_definitions(network_tests PRIVATE CSF_SOURCE_DIR="${PROJECT_SOURC
 gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 
 # The csf command, run as a user runs it.
-add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp)
+add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
@@ -71,7 +71,14 @@ add_test(NAME networks.formatted COMMAND csf fmt --check ${CSF_SHIPPED_NETWORKS}
 add_test(NAME networks.lint_clean COMMAND csf lint --werror ${CSF_SHIPPED_NETWORKS})
 
 # The simulated world: field, ball, robots, kicker and flippers under Box2D.
-add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.cpp)
-target_link_libraries(sim_tests PRIVATE csf::sim GTest::gtest_main csf_warnings)
+add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.cpp
+  sim/scenario_test.cpp
+  sim/channel_test.cpp
+  sim/sensors_test.cpp
+  sim/referee_test.cpp
+  sim/render_test.cpp)
+target_compile_definitions(sim_tests PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+target_link_libraries(sim_tests PRIVATE csf::sim GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
+                                        csf_warnings)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_MODE PRE_TEST)

@@ -1,7 +1,9 @@
 #pragma once
 // The subcommands of `csf`, as plain functions (CLI11 stays in main.cpp). Each returns the
 // process exit status: 0 ok, 1 the input has errors, 2 usage or I/O error.
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,5 +52,18 @@ struct GraphOptions {
   std::filesystem::path output;  // empty: stdout
 };
 int graph_command(const GraphOptions& options);
+
+struct SimOptions {
+  std::filesystem::path scenario;
+  std::uint64_t seed = 1;
+  std::optional<double> seconds;     // overrides the scenario's duration
+  std::filesystem::path truth;       // ground truth JSON lines; "-": stdout; empty: none
+  std::filesystem::path sensors;     // sensor readings JSON lines; empty: none
+  std::filesystem::path events;      // referee events JSON lines; empty: none
+  std::filesystem::path render_dir;  // pictures; empty: none
+  std::string render_sensors;        // robot whose laser and percept the pictures show
+  bool quiet = false;                // no progress and summary on stderr
+};
+int sim_command(const SimOptions& options);
 
 }  // namespace csf::app

@@ -56,38 +56,80 @@ int main(int argc, char** argv) {
 
   csf::app::LintOptions lint;
   std::string lint_format = "gcc";
-  auto* lint_cmd = app.add_subcommand("lint", "Check behavior-network files (.ebn): syntax, names, types and "
-                                              "units, ranges, link-graph warnings");
+  auto* lint_cmd =
+      app.add_subcommand("lint",
+                         "Check behavior-network files (.ebn): syntax, names, types and "
+                         "units, ranges, link-graph warnings");
   lint_cmd->add_option("FILE", lint.files, "Network files")->required();
   lint_cmd->add_option("--format", lint_format, "Diagnostics as gcc-style lines or a JSON array")
       ->check(CLI::IsMember({"gcc", "json"}))
       ->capture_default_str();
   lint_cmd->add_flag("--werror", lint.werror, "Treat warnings as errors");
-  lint_cmd->add_option("--plugins", lint.plugin_dirs,
-                       "Plugin directory or file (repeatable): check skills and their parameters against "
-                       "what the plugins declare (E007)");
+  lint_cmd->add_option(
+      "--plugins", lint.plugin_dirs,
+      "Plugin directory or file (repeatable): check skills and their parameters against "
+      "what the plugins declare (E007)");
 
   csf::app::FmtOptions fmt_options;
-  auto* fmt_cmd = app.add_subcommand("fmt", "Rewrite behavior-network files (.ebn) in the canonical layout, "
-                                            "comments kept");
+  auto* fmt_cmd =
+      app.add_subcommand("fmt",
+                         "Rewrite behavior-network files (.ebn) in the canonical layout, "
+                         "comments kept");
   fmt_cmd->add_option("FILE", fmt_options.files, "Network files")->required();
-  fmt_cmd->add_flag("--check", fmt_options.check,
-                    "Change nothing; list the files that are not formatted and exit 1 if there are any");
+  fmt_cmd->add_flag(
+      "--check", fmt_options.check,
+      "Change nothing; list the files that are not formatted and exit 1 if there are any");
 
   csf::app::GraphOptions graph;
-  auto* graph_cmd = app.add_subcommand("graph", "Print a behavior network as Graphviz DOT: goals, modules and "
-                                                "their links with strengths (like Fig. 15 of the paper)");
+  auto* graph_cmd =
+      app.add_subcommand("graph",
+                         "Print a behavior network as Graphviz DOT: goals, modules and "
+                         "their links with strengths (like Fig. 15 of the paper)");
   graph_cmd->add_option("FILE", graph.file, "Network file")->required();
-  graph_cmd->add_option("-o,--output", graph.output, "Write the DOT text to this file instead of stdout");
+  graph_cmd->add_option("-o,--output", graph.output,
+                        "Write the DOT text to this file instead of stdout");
+
+  csf::app::SimOptions sim;
+  double sim_seconds = 0.0;
+  auto* sim_cmd = app.add_subcommand(
+      "sim",
+      "Run a simulator scenario with scripted or idle robots; write the ground truth (JSON "
+      "lines, one per 100 ms cycle), sensor readings and pictures");
+  sim_cmd->add_option("--scenario", sim.scenario, "Scenario file (TOML; see sim/scenarios/)")
+      ->required();
+  sim_cmd->add_option("--seed", sim.seed, "Seed of the sensor and channel noise")
+      ->capture_default_str();
+  auto* seconds_opt = sim_cmd
+                          ->add_option("--seconds", sim_seconds,
+                                       "Simulated seconds to run (default: the scenario's "
+                                       "duration_s)")
+                          ->check(CLI::Range(0.0, 86400.0));
+  sim_cmd->add_option("--truth", sim.truth,
+                      "Write the ground truth here, one JSON line per cycle ('-': stdout)");
+  sim_cmd->add_option("--sensors", sim.sensors,
+                      "Write every robot's laser scan, ball percept and odometry here, one JSON "
+                      "line per robot and cycle");
+  sim_cmd->add_option("--events", sim.events,
+                      "Write the referee's events here (goals, violations, ...), one JSON line "
+                      "each; needs a [referee] in the scenario");
+  sim_cmd->add_option("--render", sim.render_dir,
+                      "Write pictures to this directory: start and end state, and the trace of "
+                      "the run, as PNG and SVG");
+  sim_cmd->add_option("--render-sensors", sim.render_sensors,
+                      "Draw this robot's laser beams and ball percept on the state pictures");
+  sim_cmd->add_flag("-q,--quiet", sim.quiet, "No progress or summary on stderr");
 
   auto* ebn_cmd = app.add_subcommand("ebn", "Work with behavior networks");
   ebn_cmd->require_subcommand(1);
   csf::app::EbnEvalOptions eval;
-  auto* eval_cmd = ebn_cmd->add_subcommand("eval", "Run decisions of a network on a state, without a robot; "
-                                                   "prints the result as JSON");
+  auto* eval_cmd =
+      ebn_cmd->add_subcommand("eval",
+                              "Run decisions of a network on a state, without a robot; "
+                              "prints the result as JSON");
   eval_cmd->add_option("FILE", eval.file, "Network file")->required();
-  eval_cmd->add_option("--state", eval.state,
-                       "JSON file: {\"propositions\": {name: value}, \"features\": {name: value}}")
+  eval_cmd
+      ->add_option("--state", eval.state,
+                   "JSON file: {\"propositions\": {name: value}, \"features\": {name: value}}")
       ->required();
   eval_cmd->add_flag("--trace", eval.trace, "Add every iteration of the last decision");
   eval_cmd->add_option("--decisions", eval.decisions, "Number of decisions to run on the state")
@@ -113,11 +155,16 @@ int main(int argc, char** argv) {
     return csf::app::plugins_command(plugins);
   }
   if (lint_cmd->parsed()) {
-    lint.format = lint_format == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
+    lint.format =
+        lint_format == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
     return csf::app::lint_command(lint);
   }
   if (fmt_cmd->parsed()) return csf::app::fmt_command(fmt_options);
   if (graph_cmd->parsed()) return csf::app::graph_command(graph);
+  if (sim_cmd->parsed()) {
+    if (*seconds_opt) sim.seconds = sim_seconds;
+    return csf::app::sim_command(sim);
+  }
   if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
   if (check_cmd->parsed()) {
     check.format = to_format(check_format);
