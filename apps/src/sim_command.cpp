@@ -63,8 +63,12 @@ std::vector<sim::Layer> sensor_layers(const sim::World& world, const sim::Scenar
   const model::Pose2D sensor = world.robot(robot).pose * suite.mount(robot);
   sim::Layer beams;
   beams.name = "laser";
-  beams.colour = {1.0, 0.1, 0.1, 0.35};
-  beams.line_width_m = 0.008;
+  beams.colour = {1.0, 0.1, 0.1, 0.12};  // 361 beams: faint, so that the echoes stand out
+  beams.line_width_m = 0.004;
+  sim::Layer echoes;
+  echoes.name = "laser echoes";
+  echoes.colour = {0.9, 0.0, 0.0, 0.9};
+  echoes.point_radius_m = 0.02;
   for (std::size_t i = 0; i < r.laser.ranges.size(); ++i) {
     const double range = r.laser.ranges[i];
     if (range <= 0.0) continue;

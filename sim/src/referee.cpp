@@ -592,7 +592,8 @@ void Referee::check_penalty_areas() {
     if (area_violated_[k] || area_time_s_[k] <= config_.penalty_area_limit_s + kTimeEps) continue;
     area_violated_[k] = true;
     const char* whose = *in == own_end ? "its own" : "the other team's";
-    std::string text = fmt::format("robot {} ({} team) stayed {:.1f} s in {} penalty area", i,
+    const std::string who = rc.name.empty() ? fmt::format("robot {}", i) : rc.name;
+    std::string text = fmt::format("{} ({} team) stayed {:.1f} s in {} penalty area", who,
                                    team_name(rc.team), area_time_s_[k], whose);
     if (config_.consequence == RefereeConfig::PenaltyAreaConsequence::remove_from_area) {
       const auto pose = place_outside_area(w, i, *in);

@@ -22,9 +22,17 @@ Body body_of(const csf::model::Pose2D& pose, double length, double width) {
 
 bool segment_hits_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                       const csf::model::Pose2D& pose, double length, double width) {
+  // Far from the segment (beyond the half diagonal): no trigonometry needed.
+  const Eigen::Vector2d centre = pose.position(), ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((centre - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const double reach2 = (length * length + width * width) / 4;
+  if ((a + u * ab - centre).squaredNorm() > reach2) return false;
   // Slab test in the box frame, for the parameter t in [0, 1] along a → b.
-  const Eigen::Vector2d la = pose.to_local(a), lb = pose.to_local(b);
-  const Eigen::Vector2d d = lb - la;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const Eigen::Vector2d ra = a - centre;
+  const Eigen::Vector2d la{c * ra.x() + s * ra.y(), -s * ra.x() + c * ra.y()};
+  const Eigen::Vector2d d{c * ab.x() + s * ab.y(), -s * ab.x() + c * ab.y()};
   const double half[2] = {length / 2, width / 2};
   double t0 = 0.0, t1 = 1.0;
   for (int k = 0; k < 2; ++k) {

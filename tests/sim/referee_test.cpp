@@ -680,6 +680,8 @@ struct BadConfig {
   const char* name;
   std::function<void(RefereeConfig&)> spoil;
   const char* message;
+  // ctest prints the parameter of each case; its name, not its bytes.
+  friend void PrintTo(const BadConfig& c, std::ostream* os) { *os << c.name; }
 };
 
 class RefereeConfigCheck : public ::testing::TestWithParam<BadConfig> {};
