@@ -20,9 +20,9 @@ namespace {
 using nlohmann::json;
 
 json module_json(const dsl::Network& net, dsl::Index k, const dsl::ModuleActivation& m) {
-  return {{"name", net.modules[k].name},        {"skill", net.modules[k].skill},
-          {"activation", m.activation},         {"per_goal", m.per_goal},
-          {"executability", m.executability},   {"h", m.h}};
+  return {{"name", net.modules[k].name},      {"skill", net.modules[k].skill},
+          {"activation", m.activation},       {"per_goal", m.per_goal},
+          {"executability", m.executability}, {"h", m.h}};
 }
 
 json names(const dsl::Network& net, const std::vector<dsl::Index>& modules) {
@@ -40,10 +40,12 @@ json thresholds_json(const dsl::Network& net, const std::vector<double>& thresho
 // Reads the state into truth and feature vectors; returns an error message or "".
 std::string read_state(const json& state, const dsl::Network& net, std::vector<double>& truth,
                        std::vector<double>& features) {
-  if (!state.is_object()) return "the state must be a JSON object with \"propositions\" and \"features\"";
+  if (!state.is_object())
+    return "the state must be a JSON object with \"propositions\" and \"features\"";
   for (const auto& [key, value] : state.items()) {
     if (key != "propositions" && key != "features") {
-      return fmt::format("unknown key \"{}\" in the state{}", key, did_you_mean(key, {"propositions", "features"}));
+      return fmt::format("unknown key \"{}\" in the state{}", key,
+                         did_you_mean(key, {"propositions", "features"}));
     }
     if (!value.is_object()) return fmt::format("\"{}\" must be an object of name: number", key);
   }
@@ -54,14 +56,18 @@ std::string read_state(const json& state, const dsl::Network& net, std::vector<d
     for (const auto& [name, value] : state["propositions"].items()) {
       const dsl::Index i = net.find_proposition(name);
       if (i == dsl::kNotFound) {
-        return fmt::format("the network has no proposition '{}'{}", name, did_you_mean(name, input_names));
+        return fmt::format("the network has no proposition '{}'{}", name,
+                           did_you_mean(name, input_names));
       }
       if (!net.propositions[i].input) {
-        return fmt::format("proposition '{}' is derived: give the features it is computed from", name);
+        return fmt::format("proposition '{}' is derived: give the features it is computed from",
+                           name);
       }
-      if (!value.is_number() && !value.is_boolean()) return fmt::format("proposition '{}' must be a number in [0, 1]", name);
+      if (!value.is_number() && !value.is_boolean())
+        return fmt::format("proposition '{}' must be a number in [0, 1]", name);
       const double v = value.is_boolean() ? (value.get<bool>() ? 1.0 : 0.0) : value.get<double>();
-      if (!(v >= 0.0 && v <= 1.0)) return fmt::format("proposition '{}' = {} is outside [0, 1]", name, v);
+      if (!(v >= 0.0 && v <= 1.0))
+        return fmt::format("proposition '{}' = {} is outside [0, 1]", name, v);
       truth[i] = v;
     }
   }
@@ -119,12 +125,15 @@ int ebn_eval_command(const EbnEvalOptions& options) {
   json out{{"network", network->name}};
   out["goals"] = json::array();
   for (std::size_t g = 0; g < network->goals.size(); ++g) {
-    out["goals"].push_back({{"name", network->goals[g].name}, {"motivation", engine.motivations()[g]}});
+    out["goals"].push_back(
+        {{"name", network->goals[g].name}, {"motivation", engine.motivations()[g]}});
   }
   out["propositions"] = json::object();
-  for (std::size_t p = 0; p < network->propositions.size(); ++p) out["propositions"][network->propositions[p].name] = truth[p];
+  for (std::size_t p = 0; p < network->propositions.size(); ++p)
+    out["propositions"][network->propositions[p].name] = truth[p];
   out["modules"] = json::array();
-  for (dsl::Index k = 0; k < network->modules.size(); ++k) out["modules"].push_back(module_json(*network, k, engine.modules()[k]));
+  for (dsl::Index k = 0; k < network->modules.size(); ++k)
+    out["modules"].push_back(module_json(*network, k, engine.modules()[k]));
   out["selected"] = names(*network, last.selected);
   out["iteration"] = last.iteration ? json(*last.iteration) : json(nullptr);
   out["theta"] = last.thresholds.empty() ? json(nullptr) : json(last.thresholds[0]);
@@ -134,12 +143,14 @@ int ebn_eval_command(const EbnEvalOptions& options) {
     out["trace"] = json::array();
     for (const auto& it : last.trace) {
       json modules = json::array();
-      for (dsl::Index k = 0; k < it.modules.size(); ++k) modules.push_back(module_json(*network, k, it.modules[k]));
-      out["trace"].push_back({{"iteration", it.iteration},
-                              {"theta", it.thresholds.empty() ? json(nullptr) : json(it.thresholds[0])},
-                              {"thresholds", thresholds_json(*network, it.thresholds)},
-                              {"modules", modules},
-                              {"executed", names(*network, it.executed)}});
+      for (dsl::Index k = 0; k < it.modules.size(); ++k)
+        modules.push_back(module_json(*network, k, it.modules[k]));
+      out["trace"].push_back(
+          {{"iteration", it.iteration},
+           {"theta", it.thresholds.empty() ? json(nullptr) : json(it.thresholds[0])},
+           {"thresholds", thresholds_json(*network, it.thresholds)},
+           {"modules", modules},
+           {"executed", names(*network, it.executed)}});
     }
   }
   std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

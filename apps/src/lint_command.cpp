@@ -28,7 +28,8 @@ int lint_command(const LintOptions& options) {
     dsl::CompileResult result = dsl::compile_file(file, compile);
     if (options.werror) result.diagnostics.promote_warnings();
     for (const auto& d : result.diagnostics.items()) {
-      if (d.code == "E006" && d.file == nullptr) io_problem = true;  // the file itself is unreadable
+      if (d.code == "E006" && d.file == nullptr)
+        io_problem = true;  // the file itself is unreadable
       all.push_back(d);
     }
   }
@@ -40,8 +41,8 @@ int lint_command(const LintOptions& options) {
     const dsl::RenderOptions render = terminal_render_options(STDERR_FILENO);
     for (const auto& d : all) std::cerr << dsl::render(d, render);
     std::cerr << fmt::format("{} file{} checked: {} error{}, {} warning{}\n", options.files.size(),
-                             options.files.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings,
-                             warnings == 1 ? "" : "s");
+                             options.files.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s",
+                             warnings, warnings == 1 ? "" : "s");
   }
   if (io_problem) return 2;
   return errors > 0 ? 1 : 0;

@@ -10,7 +10,8 @@
 
 namespace csf::app {
 
-bool load_plugins_for_checks(ComponentRegistry& registry, const std::vector<std::filesystem::path>& dirs) {
+bool load_plugins_for_checks(ComponentRegistry& registry,
+                             const std::vector<std::filesystem::path>& dirs) {
   const auto errors = registry.load_all(plugin_search_path(dirs, false));
   for (const auto& e : errors) fmt::print(stderr, "error: {}\n", e.message);
   return errors.empty();
@@ -21,7 +22,8 @@ dsl::RenderOptions terminal_render_options(int fd) {
   return {tty, tty && std::getenv("NO_COLOR") == nullptr};
 }
 
-std::shared_ptr<const dsl::Network> compile_for_tool(const std::filesystem::path& file, int& exit_status) {
+std::shared_ptr<const dsl::Network> compile_for_tool(const std::filesystem::path& file,
+                                                     int& exit_status) {
   dsl::CompileResult result = dsl::compile_file(file);
   const dsl::RenderOptions render = terminal_render_options(STDERR_FILENO);
   for (const auto& d : result.diagnostics.items()) {
@@ -29,7 +31,8 @@ std::shared_ptr<const dsl::Network> compile_for_tool(const std::filesystem::path
   }
   if (!result.network) {
     bool io = false;
-    for (const auto& d : result.diagnostics.items()) io = io || (d.code == "E006" && d.file == nullptr);
+    for (const auto& d : result.diagnostics.items())
+      io = io || (d.code == "E006" && d.file == nullptr);
     if (!io && !result.diagnostics.has_errors()) {
       fmt::print(stderr, "error: {} declares no network\n", file.string());
     }

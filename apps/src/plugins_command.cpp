@@ -102,7 +102,8 @@ int plugins_command(const PluginsOptions& options) {
   } else {
     print_text(path, registry, errors);
   }
-  // A search-path entry that does not exist is an I/O problem (2); a refused plugin is bad input (1).
+  // A search-path entry that does not exist is an I/O problem (2); a refused plugin is bad input
+  // (1).
   for (const auto& e : errors) {
     if (e.code == ErrorCode::io) return 2;
   }

@@ -37,10 +37,10 @@ inline const csf::model::Pose2D kGoalkeeperMount{0.0, 0.0, std::numbers::pi / 2}
 /// (not the low flippers), never the ball. Beam i points at -fov/2 + i·fov/(beams-1) in the
 /// sensor frame; a range of 0 means no echo.
 struct LaserConfig {
-  int beams = 361;                      // 180° / 0.5° + 1
-  double fov = std::numbers::pi;        // rad, 180°
-  double max_range = 8.0;               // m: the LMS200's range in its mm (1 cm accuracy) mode
-  double range_sigma = 0.01;            // m, 1σ Gaussian range error: the paper's "1 cm"
+  int beams = 361;                // 180° / 0.5° + 1
+  double fov = std::numbers::pi;  // rad, 180°
+  double max_range = 8.0;         // m: the LMS200's range in its mm (1 cm accuracy) mode
+  double range_sigma = 0.01;      // m, 1σ Gaussian range error: the paper's "1 cm"
 };
 
 /// The camera pipeline's ball percept (paper III-D). The heading is accurate, the range is not:
@@ -52,12 +52,12 @@ struct LaserConfig {
 struct BallSensorConfig {
   // Sony DFW-V500 at 320×240 (paper II-A) behind an assumed ~90° lens: ±45° around the mount's
   // heading. Beyond max_range the ball's blob is too small to be found (assumed 5 m).
-  double fov = std::numbers::pi / 2;  // rad, full width
-  double max_range = 5.0;             // m
-  double heading_sigma = 0.0175;      // rad (1°): a few pixels of blob centroid error, assumed
-  double range_variance_base = 0.0;       // m²
-  double range_variance_per_m = 0.01;     // m²/m, σ_rb² of eq. 7
-  double range_variance_per_m2 = 0.0;     // m²/m²
+  double fov = std::numbers::pi / 2;   // rad, full width
+  double max_range = 5.0;              // m
+  double heading_sigma = 0.0175;       // rad (1°): a few pixels of blob centroid error, assumed
+  double range_variance_base = 0.0;    // m²
+  double range_variance_per_m = 0.01;  // m²/m, σ_rb² of eq. 7
+  double range_variance_per_m2 = 0.0;  // m²/m²
   // A ball that is in view is still missed this often (bad light, motion blur; assumed).
   double miss_probability = 0.05;
 };
