@@ -36,6 +36,7 @@ endif()
 add_subdirectory(kernel)
 add_subdirectory(dsl)
 add_subdirectory(sim)
+add_subdirectory(perception)
 add_subdirectory(apps)
 
 if(CSF_BUILD_EXAMPLES)

@@ -27,6 +27,10 @@ add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE csf::sim benchmark::benchmark_main csf_warnings)
 set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+add_executable(perception_bench perception_bench.cpp)
+target_link_libraries(perception_bench PRIVATE csf::perception benchmark::benchmark_main csf_warnings)
+set_target_properties(perception_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
 # build/<preset>/bench/kernel_bench.json.
 add_custom_target(bench
@@ -34,7 +38,9 @@ add_custom_target(bench
                        --benchmark_out=${CMAKE_BINARY_DIR}/bench/kernel_bench.json
   COMMAND dsl_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/dsl_bench.json
   COMMAND sim_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/sim_bench.json
-  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench
+  COMMAND perception_bench --benchmark_format=json
+                           --benchmark_out=${CMAKE_BINARY_DIR}/bench/perception_bench.json
+  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench perception_bench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
   USES_TERMINAL

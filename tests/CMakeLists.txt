@@ -82,3 +82,15 @@ target_link_libraries(sim_tests PRIVATE csf::sim GTest::gtest_main GTest::gmock 
                                         csf_warnings)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_MODE PRE_TEST)
+
+# The perception math of the global sensor integration: ball observation, Kalman, Markov grid.
+add_executable(perception_tests
+  perception/ball_observation_test.cpp
+  perception/ball_kalman_test.cpp
+  perception/markov_grid_test.cpp
+  perception/ball_fusion_test.cpp
+  perception/config_test.cpp)
+target_link_libraries(perception_tests PRIVATE csf::perception GTest::gtest_main GTest::gmock
+                                               csf_warnings)
+target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(perception_tests DISCOVERY_MODE PRE_TEST)
