@@ -116,6 +116,9 @@ class MarkovGrid {
            static_cast<std::size_t>(ix);
   }
   void convolve(double variance);
+  /// The discrete kernel of variance `target` (cells²) and its edge norms, cached for the last
+  /// (target, radius).
+  const std::vector<double>& kernel(double target, int radius);
   void mix_uniform(double share);
   void normalise();
 
@@ -124,6 +127,9 @@ class MarkovGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<double> p_, scratch_;
   double pending_variance_ = 0.0;
+  std::vector<double> kernel_, inv_norm_x_, inv_norm_y_;
+  double kernel_target_ = -1.0;
+  int kernel_radius_ = -1;
 };
 
 }  // namespace csf::perception
