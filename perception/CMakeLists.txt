@@ -9,6 +9,9 @@ add_library(csf_perception STATIC
   src/ball_kalman.cpp
   src/markov_grid.cpp
   src/ball_fusion.cpp
+  src/assignment.cpp
+  src/player_track.cpp
+  src/player_tracker.cpp
 )
 add_library(csf::perception ALIAS csf_perception)
 target_include_directories(csf_perception PUBLIC

@@ -89,7 +89,9 @@ add_executable(perception_tests
   perception/ball_kalman_test.cpp
   perception/markov_grid_test.cpp
   perception/ball_fusion_test.cpp
-  perception/config_test.cpp)
+  perception/config_test.cpp
+  perception/player_track_test.cpp
+  perception/player_tracker_test.cpp)
 target_link_libraries(perception_tests PRIVATE csf::perception GTest::gtest_main GTest::gmock
                                                csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
