@@ -12,54 +12,44 @@
 
 #include <csf/error.hpp>
 
+#include "checks.hpp"
 #include "csf/perception/assignment.hpp"
 
 namespace csf::perception {
 namespace {
 
-void require(bool ok, std::string_view key, double value, std::string_view rule) {
-  if (!ok) {
-    throw Error(ErrorCode::config_invalid,
-                fmt::format("player_tracker.{} = {} must be {}", key, value, rule));
-  }
-}
-void positive(std::string_view key, double v) {
-  require(std::isfinite(v) && v > 0.0, key, v, "a positive finite number");
-}
-void non_negative(std::string_view key, double v) {
-  require(std::isfinite(v) && v >= 0.0, key, v, "a non-negative finite number");
-}
+const detail::Checks checks("player_tracker");
 
 }  // namespace
 
 void PlayerMotionConfig::validate() const {
-  non_negative("motion.sigma_x", sigma_x);
-  non_negative("motion.sigma_y", sigma_y);
-  non_negative("motion.sigma_theta", sigma_theta);
-  non_negative("motion.sigma_speed", sigma_speed);
-  non_negative("motion.sigma_turn_rate", sigma_turn_rate);
+  checks.non_negative("motion.sigma_x", sigma_x);
+  checks.non_negative("motion.sigma_y", sigma_y);
+  checks.non_negative("motion.sigma_theta", sigma_theta);
+  checks.non_negative("motion.sigma_speed", sigma_speed);
+  checks.non_negative("motion.sigma_turn_rate", sigma_turn_rate);
 }
 
 void PlayerObservationConfig::validate() const {
   // Positive: Σ_s must be invertible for eqs. (5)–(6).
-  positive("observation.own_sigma_xy", own_sigma_xy);
-  positive("observation.own_sigma_theta", own_sigma_theta);
-  positive("observation.own_sigma_speed", own_sigma_speed);
-  positive("observation.own_sigma_turn_rate", own_sigma_turn_rate);
-  positive("observation.seen_sigma_xy", seen_sigma_xy);
-  positive("observation.seen_sigma_theta", seen_sigma_theta);
-  positive("observation.seen_sigma_speed", seen_sigma_speed);
-  positive("observation.seen_sigma_turn_rate", seen_sigma_turn_rate);
-  positive("observation.unknown_sigma_theta", unknown_sigma_theta);
-  positive("observation.unknown_sigma_speed", unknown_sigma_speed);
-  positive("observation.unknown_sigma_turn_rate", unknown_sigma_turn_rate);
+  checks.positive("observation.own_sigma_xy", own_sigma_xy);
+  checks.positive("observation.own_sigma_theta", own_sigma_theta);
+  checks.positive("observation.own_sigma_speed", own_sigma_speed);
+  checks.positive("observation.own_sigma_turn_rate", own_sigma_turn_rate);
+  checks.positive("observation.seen_sigma_xy", seen_sigma_xy);
+  checks.positive("observation.seen_sigma_theta", seen_sigma_theta);
+  checks.positive("observation.seen_sigma_speed", seen_sigma_speed);
+  checks.positive("observation.seen_sigma_turn_rate", seen_sigma_turn_rate);
+  checks.positive("observation.unknown_sigma_theta", unknown_sigma_theta);
+  checks.positive("observation.unknown_sigma_speed", unknown_sigma_speed);
+  checks.positive("observation.unknown_sigma_turn_rate", unknown_sigma_turn_rate);
 }
 
 void PlayerTrackerConfig::validate() const {
   motion.validate();
   observation.validate();
-  positive("gate_distance", gate_distance);
-  positive("track_timeout", track_timeout);
+  checks.positive("gate_distance", gate_distance);
+  checks.positive("track_timeout", track_timeout);
 }
 
 const char* to_string(Team team) {
