@@ -68,17 +68,17 @@ std::vector<sim::Layer> sensor_layers(const sim::World& world, const sim::Scenar
   sim::Layer echoes;
   echoes.name = "laser echoes";
   echoes.colour = {0.9, 0.0, 0.0, 0.9};
-  echoes.point_radius_m = 0.02;
+  echoes.point_radius_m = 0.035;  // ~3 px at the default scale
   for (std::size_t i = 0; i < r.laser.ranges.size(); ++i) {
     const double range = r.laser.ranges[i];
     if (range <= 0.0) continue;
     const double a =
         sensor.theta + r.laser.angle_min + static_cast<double>(i) * r.laser.angle_increment;
-    beams.segments.push_back(
-        {Eigen::Vector2d{sensor.x, sensor.y},
-         Eigen::Vector2d{sensor.x + range * std::cos(a), sensor.y + range * std::sin(a)}});
+    const Eigen::Vector2d echo{sensor.x + range * std::cos(a), sensor.y + range * std::sin(a)};
+    beams.segments.push_back({Eigen::Vector2d{sensor.x, sensor.y}, echo});
+    echoes.points.push_back(echo);
   }
-  std::vector<sim::Layer> layers{beams};
+  std::vector<sim::Layer> layers{beams, echoes};
   if (r.ball.seen) {
     const model::Pose2D pose = world.robot(robot).pose;
     const double a = pose.theta + r.ball.heading;
