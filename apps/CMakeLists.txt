@@ -9,8 +9,9 @@ add_executable(csf
   src/ebn_eval_command.cpp
   src/fmt_command.cpp
   src/graph_command.cpp
-  src/sim_command.cpp)
-target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+  src/sim_command.cpp
+  src/fuse_command.cpp)
+target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim csf::perception CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 set_target_properties(csf PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

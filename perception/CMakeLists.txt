@@ -12,6 +12,7 @@ add_library(csf_perception STATIC
   src/assignment.cpp
   src/player_track.cpp
   src/player_tracker.cpp
+  src/fusion_replay.cpp
 )
 add_library(csf::perception ALIAS csf_perception)
 target_include_directories(csf_perception PUBLIC
@@ -20,5 +21,5 @@ target_include_directories(csf_perception PUBLIC
 target_compile_features(csf_perception PUBLIC cxx_std_20)
 target_link_libraries(csf_perception
   PUBLIC csf::kernel Eigen3::Eigen
-  PRIVATE fmt::fmt csf_warnings)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus csf_warnings)
 set_target_properties(csf_perception PROPERTIES EXPORT_NAME perception)

@@ -41,7 +41,8 @@ target_compile_definitions(network_tests PRIVATE CSF_SOURCE_DIR="${PROJECT_SOURC
 gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 
 # The csf command, run as a user runs it.
-add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp)
+add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp
+  apps/fuse_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
@@ -91,8 +92,9 @@ add_executable(perception_tests
   perception/ball_fusion_test.cpp
   perception/config_test.cpp
   perception/player_track_test.cpp
-  perception/player_tracker_test.cpp)
+  perception/player_tracker_test.cpp
+  perception/fusion_replay_test.cpp)
 target_link_libraries(perception_tests PRIVATE csf::perception GTest::gtest_main GTest::gmock
-                                               csf_warnings)
+                                               nlohmann_json::nlohmann_json csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(perception_tests DISCOVERY_MODE PRE_TEST)

@@ -66,4 +66,13 @@ struct SimOptions {
 };
 int sim_command(const SimOptions& options);
 
+struct FuseOptions {
+  std::filesystem::path input;   // observations, JSON lines
+  std::filesystem::path config;  // TOML with [ball_filter] and [player_tracker]; empty: defaults
+  std::filesystem::path output;  // fused world, JSON lines; "-": stdout
+  bool quiet = false;            // no summary on stderr
+};
+/// 0 ok, 1 a malformed input line (skipped, the rest is fused) or a bad config, 2 usage or I/O.
+int fuse_command(const FuseOptions& options);
+
 }  // namespace csf::app

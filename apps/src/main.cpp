@@ -119,6 +119,30 @@ int main(int argc, char** argv) {
                       "Draw this robot's laser beams and ball percept on the state pictures");
   sim_cmd->add_flag("-q,--quiet", sim.quiet, "No progress or summary on stderr");
 
+  csf::app::FuseOptions fuse;
+  auto* fuse_cmd = app.add_subcommand(
+      "fuse",
+      "Re-run the global sensor integration (ball filter and player tracker) on recorded "
+      "observations; write the fused ball, player tracks and rejected ball sightings per time. "
+      "Exit 0 ok, 1 malformed input lines (reported with their line number, skipped, the rest "
+      "fused) or a bad config, 2 usage or I/O error");
+  fuse_cmd
+      ->add_option("--input", fuse.input,
+                   "Observations, one JSON object per line in time order: {\"t\": s, \"robot\": "
+                   "n, \"pose\": [x, y, theta], \"ball\": [x, y] or null, \"players\": [[x, y] "
+                   "or [x, y, theta, v, omega], ...]}")
+      ->required();
+  fuse_cmd->add_option("--config", fuse.config,
+                       "TOML file with [ball_filter], [ball_filter.grid], [ball_filter.kalman] "
+                       "and [player_tracker] settings (see docs/perception.md)");
+  fuse_cmd
+      ->add_option("--output", fuse.output,
+                   "Write one JSON line per distinct t here ('-': stdout): {\"t\", \"ball\": "
+                   "{x, y, vx, vy} or null, \"players\": [{id, x, y, team}], \"rejected\": "
+                   "[{robot, kind}]}")
+      ->required();
+  fuse_cmd->add_flag("-q,--quiet", fuse.quiet, "No summary on stderr");
+
   auto* ebn_cmd = app.add_subcommand("ebn", "Work with behavior networks");
   ebn_cmd->require_subcommand(1);
   csf::app::EbnEvalOptions eval;
@@ -165,6 +189,7 @@ int main(int argc, char** argv) {
     if (*seconds_opt) sim.seconds = sim_seconds;
     return csf::app::sim_command(sim);
   }
+  if (fuse_cmd->parsed()) return csf::app::fuse_command(fuse);
   if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
   if (check_cmd->parsed()) {
     check.format = to_format(check_format);
