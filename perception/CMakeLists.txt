@@ -12,6 +12,7 @@ add_library(csf_perception STATIC
   src/assignment.cpp
   src/player_track.cpp
   src/player_tracker.cpp
+  src/player_extraction.cpp
   src/fusion_replay.cpp
 )
 add_library(csf::perception ALIAS csf_perception)

@@ -93,8 +93,9 @@ add_executable(perception_tests
   perception/config_test.cpp
   perception/player_track_test.cpp
   perception/player_tracker_test.cpp
-  perception/fusion_replay_test.cpp)
-target_link_libraries(perception_tests PRIVATE csf::perception GTest::gtest_main GTest::gmock
+  perception/fusion_replay_test.cpp
+  perception/player_extraction_test.cpp)
+target_link_libraries(perception_tests PRIVATE csf::perception csf::sim GTest::gtest_main GTest::gmock
                                                nlohmann_json::nlohmann_json csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(perception_tests DISCOVERY_MODE PRE_TEST)
