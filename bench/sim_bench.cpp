@@ -5,10 +5,13 @@
 // counter sim_s_per_wall_s is the number to watch; issue 4 asks for ≥ 1000.
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
+#include <csf/sim/scenario.hpp>
 #include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 
@@ -42,39 +45,26 @@ csf::model::MotionCommand scripted(int robot, int cycle) {
   return c;
 }
 
-void run(benchmark::State& state, csf::sim::Boundary boundary) {
+// Physics, and with `with_sensors` the sensor models too: every cycle each robot gets its
+// command, then (with sensors) odometry, a laser scan (361 beams) and a ball percept are read for
+// each of the 8 robots, with the default noise.
+void run(benchmark::State& state, csf::sim::Boundary boundary, bool with_sensors) {
   csf::sim::World world(kick_off(boundary));
-  int cycle = 0;
-  for (auto _ : state) {
-    for (int r = 0; r < world.robot_count(); ++r) world.set_command(r, scripted(r, cycle));
-    world.step_cycle();
-    ++cycle;
-  }
-  benchmark::DoNotOptimize(world.ball());
-  const double simulated = cycle * world.config().control_period_s;
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-}
-
-// Physics plus the sensor models: every cycle each robot gets its command, then a laser scan
-// (361 beams), a ball percept and odometry are computed for each of the 8 robots, with the
-// default noise.
-void run_with_sensors(benchmark::State& state, csf::sim::Boundary boundary) {
-  csf::sim::World world(kick_off(boundary));
-  csf::sim::SensorSuite sensors(world, csf::sim::SensorConfig{}, 2002);
+  std::optional<csf::sim::SensorSuite> sensors;
+  if (with_sensors) sensors.emplace(world, csf::sim::SensorConfig{}, 2002);
   int cycle = 0;
   double sink = 0.0;
   for (auto _ : state) {
     for (int r = 0; r < world.robot_count(); ++r) world.set_command(r, scripted(r, cycle));
     world.step_cycle();
-    const csf::TimePoint now{std::chrono::milliseconds(100LL * cycle)};
-    for (int r = 0; r < world.robot_count(); ++r) {
-      const auto scan = sensors.laser(r, now);
-      const auto ball = sensors.ball(r, now);
-      const auto odometry = sensors.odometry(r, now);
-      sink += scan.ranges[180] + ball.range + odometry.pose.x;
-    }
     ++cycle;
+    if (!sensors) continue;
+    for (int r = 0; r < world.robot_count(); ++r) {
+      const auto readings = csf::sim::read_sensors(*sensors, r, world.time());
+      sink += readings.laser.ranges[180] + readings.ball.range + readings.odometry.pose.x;
+    }
   }
+  benchmark::DoNotOptimize(world.ball());
   benchmark::DoNotOptimize(sink);
   const double simulated = cycle * world.config().control_period_s;
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
@@ -94,10 +84,10 @@ void laser_scan(benchmark::State& state, csf::sim::Boundary boundary) {
 }
 
 void BM_Sim8Robots_Walls2001(benchmark::State& state) {
-  run(state, csf::sim::Boundary::walls);
+  run(state, csf::sim::Boundary::walls, false);
 }
 void BM_Sim8Robots_Poles2002(benchmark::State& state) {
-  run(state, csf::sim::Boundary::poles);
+  run(state, csf::sim::Boundary::poles, false);
 }
 void BM_LaserScan_Walls2001(benchmark::State& state) {
   laser_scan(state, csf::sim::Boundary::walls);
@@ -106,10 +96,10 @@ void BM_LaserScan_Poles2002(benchmark::State& state) {
   laser_scan(state, csf::sim::Boundary::poles);
 }
 void BM_Sim8RobotsSensors_Walls2001(benchmark::State& state) {
-  run_with_sensors(state, csf::sim::Boundary::walls);
+  run(state, csf::sim::Boundary::walls, true);
 }
 void BM_Sim8RobotsSensors_Poles2002(benchmark::State& state) {
-  run_with_sensors(state, csf::sim::Boundary::poles);
+  run(state, csf::sim::Boundary::poles, true);
 }
 
 }  // namespace

@@ -159,6 +159,16 @@ int sim_command(const SimOptions& options) {
         fmt::print(stderr, "sim: {:7.1f} s  {}\n", e.t_s, e.text);
       }
     };
+    // The picked robot's sensors at the first and last state, read while the run has the world.
+    std::vector<sim::Layer> start_layers, end_layers;
+    if (sensor_robot >= 0) {
+      run.started = [&](const sim::World& w) {
+        start_layers = sensor_layers(w, scenario, sensor_robot, options.seed);
+      };
+      run.finished = [&](const sim::World& w) {
+        end_layers = sensor_layers(w, scenario, sensor_robot, options.seed);
+      };
+    }
     const auto started = std::chrono::steady_clock::now();
     const sim::RunResult result = sim::run_scenario(scenario, run, truth);
     const std::vector<sim::Snapshot>& states = result.states;
@@ -172,23 +182,10 @@ int sim_command(const SimOptions& options) {
       const auto& dir = options.render_dir;
       sim::RenderOptions look;
       look.title = fmt::format("{}  t = 0 s", options.scenario.filename().string());
-      // The start state is drawn from the scenario itself; the sensor layers need a world in
-      // that state, which a fresh one is.
-      std::vector<sim::Layer> start_layers, end_layers;
-      if (sensor_robot >= 0) {
-        const sim::World start(scenario.world);
-        start_layers = sensor_layers(start, scenario, sensor_robot, options.seed);
-      }
       sim::render_state_png(scene, states.front(), start_layers, dir / "start.png", look);
       sim::render_state_svg(scene, states.front(), start_layers, dir / "start.svg", look);
       look.title =
           fmt::format("{}  t = {:.1f} s", options.scenario.filename().string(), states.back().t);
-      if (sensor_robot >= 0) {
-        // Replay to the end state (deterministic) to read the sensors there.
-        sim::ScenarioRunner replay(scenario, options.seed);
-        for (std::size_t c = 1; c < states.size(); ++c) replay.step();
-        end_layers = sensor_layers(replay.world(), scenario, sensor_robot, options.seed);
-      }
       sim::render_state_png(scene, states.back(), end_layers, dir / "end.png", look);
       sim::render_state_svg(scene, states.back(), end_layers, dir / "end.svg", look);
       look.title = fmt::format("{}  trace 0–{:.1f} s", options.scenario.filename().string(),

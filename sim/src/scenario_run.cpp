@@ -138,6 +138,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options, std:
     }
   };
   collect_events();  // the kick-off
+  if (options.started) options.started(runner.world());
   truth << truth_line(runner.world()) << '\n';
   states.push_back(snapshot(runner.world()));
   for (std::int64_t c = 1; c <= cycles; ++c) {
@@ -154,6 +155,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options, std:
     states.push_back(snapshot(runner.world()));
     if (options.progress && c % progress_every == 0) options.progress(runner.time(), duration);
   }
+  if (options.finished) options.finished(runner.world());
   if (const Referee* referee = runner.referee()) result.score = referee->score();
   return result;
 }

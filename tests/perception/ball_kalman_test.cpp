@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "perception_test_util.hpp"
+
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <numbers>
@@ -13,24 +15,10 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kA = 0.4;  // a_b, the default
 
-TrackState state(double x, double y, double theta, double v, double omega) {
-  TrackState s;
-  s << x, y, theta, v, omega;
-  return s;
-}
+using testing::state;
 
 TrackCovariance numeric_jacobian(const TrackState& x, double t) {
-  TrackCovariance j;
-  const double h = 1e-6;
-  for (int k = 0; k < 5; ++k) {
-    TrackState lo = x, hi = x;
-    lo(k) -= h;
-    hi(k) += h;
-    TrackState d = ball_motion(hi, t, kA) - ball_motion(lo, t, kA);
-    d(2) = csf::model::normalize_angle(d(2));
-    j.col(k) = d / (2 * h);
-  }
-  return j;
+  return testing::numeric_jacobian([&](const TrackState& s) { return ball_motion(s, t, kA); }, x);
 }
 
 TEST(BallMotion, RollsAndDeceleratesAsTheKinematicsSay) {

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "csf/model/geometry.hpp"
 #include "csf/perception/ball_observation.hpp"
 #include "csf/time.hpp"
 
@@ -37,6 +38,30 @@ inline BallObservation sight(const csf::model::Pose2D& observer, const Eigen::Ve
   const double r_noisy = std::max(0.0, r + std::sqrt(r) * config.sigma_range * noise.gaussian());
   const double phi_noisy = phi + config.sigma_bearing * noise.gaussian();
   return BallObservation::from_percept(observer, r_noisy, phi_noisy, config);
+}
+
+inline TrackState state(double x, double y, double theta, double v, double omega) {
+  TrackState s;
+  s << x, y, theta, v, omega;
+  return s;
+}
+
+/// ∂motion/∂x by central differences, h = 1e-6: truncation error h²/6·|F'''| ≈ 1e-12·(v t³
+/// ω-terms ≤ 10) and rounding ≈ 1e-16·|F|/h ≈ 1e-9 for |F| ≤ 10, so 1e-7 separates a right
+/// Jacobian from a wrong one. The heading difference is wrapped.
+template <class Motion>
+TrackCovariance numeric_jacobian(Motion motion, const TrackState& x) {
+  TrackCovariance j;
+  const double h = 1e-6;
+  for (int k = 0; k < 5; ++k) {
+    TrackState lo = x, hi = x;
+    lo(k) -= h;
+    hi(k) += h;
+    TrackState d = motion(hi) - motion(lo);
+    d(2) = csf::model::normalize_angle(d(2));
+    j.col(k) = d / (2 * h);
+  }
+  return j;
 }
 
 inline TimePoint at_seconds(double s) {

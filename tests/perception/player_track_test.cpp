@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "perception_test_util.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -13,27 +15,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-TrackState state(double x, double y, double theta, double v, double omega) {
-  TrackState s;
-  s << x, y, theta, v, omega;
-  return s;
-}
+using testing::state;
 
-// Central differences, h = 1e-6: truncation error h²/6·|F'''| ≈ 1e-12·(v t³ ω-terms ≤ 10) and
-// rounding ≈ 1e-16·|F|/h ≈ 1e-9 for |F| ≤ 10, so 1e-7 separates a right Jacobian from a wrong
-// one (a missing term is ≥ 1e-3 in every case below).
 TrackCovariance numeric_jacobian(const TrackState& x, double t) {
-  TrackCovariance j;
-  const double h = 1e-6;
-  for (int k = 0; k < 5; ++k) {
-    TrackState lo = x, hi = x;
-    lo(k) -= h;
-    hi(k) += h;
-    TrackState d = player_motion(hi, t) - player_motion(lo, t);
-    d(2) = csf::model::normalize_angle(d(2));
-    j.col(k) = d / (2 * h);
-  }
-  return j;
+  return testing::numeric_jacobian([&](const TrackState& s) { return player_motion(s, t); }, x);
 }
 
 TEST(PlayerMotion, StraightLineForZeroTurnRate) {
@@ -58,7 +43,7 @@ TEST(PlayerMotion, CircleArcForNonZeroTurnRate) {
       const double x = 0.4, y = -1.1, theta = 2.9, v = 0.8, r = v / omega;
       const TrackState moved = player_motion(state(x, y, theta, v, omega), t);
       const double cx = x - r * std::sin(theta), cy = y + r * std::cos(theta);
-      SCOPED_TRACE(testing::Message() << "omega " << omega << " t " << t);
+      SCOPED_TRACE(::testing::Message() << "omega " << omega << " t " << t);
       EXPECT_NEAR(moved(0), cx + r * std::sin(theta + omega * t), 1e-12 * std::max(1.0, r));
       EXPECT_NEAR(moved(1), cy - r * std::cos(theta + omega * t), 1e-12 * std::max(1.0, r));
       EXPECT_NEAR(moved(2), csf::model::normalize_angle(theta + omega * t), 1e-12);
@@ -89,7 +74,7 @@ TEST(PlayerMotion, JacobianMatchesNumericDifferences) {
         state(1, 2, 0.3, 1.5, 1.3), state(0, 0, 3.0, 0.7, -2.5), state(0, 0, -1.2, 1.0, 1e-5),
         state(0, 0, 0.7, 2.0, 0.999 * kSeriesTurn), state(0, 0, 0.7, 2.0, 1.001 * kSeriesTurn)}) {
     for (const double t : {0.1, 1.0, 2.0}) {
-      SCOPED_TRACE(testing::Message() << "x " << x.transpose() << " t " << t);
+      SCOPED_TRACE(::testing::Message() << "x " << x.transpose() << " t " << t);
       const TrackCovariance analytic = player_motion_jacobian(x, t);
       const TrackCovariance numeric = numeric_jacobian(x, t);
       EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-7) << "analytic\n"

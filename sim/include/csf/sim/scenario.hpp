@@ -176,6 +176,10 @@ struct RunOptions {
   std::ostream* sensor_lines = nullptr;
   // Called with every referee event as it happens (the kick-off at t = 0 included).
   std::function<void(const RefereeEvent&)> events;
+  // Called with the world in its first state (after any kick-off placement) and in its last,
+  // e.g. to read sensors for pictures without replaying the run.
+  std::function<void(const World&)> started;
+  std::function<void(const World&)> finished;
 };
 struct RunResult {
   std::vector<Snapshot> states;      // one per truth line
