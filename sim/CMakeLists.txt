@@ -47,5 +47,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_sources(csf_sim PRIVATE
   src/render.cpp
+  src/render_read.cpp
+  src/picture_files.cpp
 )
 target_link_libraries(csf_sim PRIVATE PkgConfig::CAIRO)

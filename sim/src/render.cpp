@@ -4,7 +4,6 @@
 // Deterministic: no clock, no randomness, fixed font options (no hinting), fixed drawing order.
 #include "csf/sim/render.hpp"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <fmt/format.h>
 
@@ -12,40 +11,24 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <memory>
 #include <numbers>
 #include <string_view>
 
 #include <csf/error.hpp>
 
+#include "cairo_handles.hpp"
+#include "picture_files.hpp"
+
 namespace csf::sim {
 namespace {
 
 namespace fs = std::filesystem;
 using csf::model::Pose2D;
+using detail::FontOptionsDeleter;
+using detail::write_png;
+using detail::write_svg;
 using Eigen::Vector2d;
-
-// ---------------------------------------------------------------------------------------------
-// Cairo handles
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-struct FontOptionsDeleter {
-  void operator()(cairo_font_options_t* o) const { cairo_font_options_destroy(o); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
-
-[[noreturn]] void cannot_write(const fs::path& file, cairo_status_t status) {
-  throw Error(ErrorCode::io, fmt::format("{}: cannot write picture: {}", file.string(),
-                                         cairo_status_to_string(status)));
-}
 
 // ---------------------------------------------------------------------------------------------
 // Colours
@@ -502,84 +485,6 @@ void draw_trace(cairo_t* cr, const Scene& scene, const std::vector<Snapshot>& ru
   p.title();
 }
 
-template <typename Draw>
-void write_png(const Field& field, const fs::path& file, const RenderOptions& options, Draw draw) {
-  const PixelSize size = picture_size(field, options);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, size.width, size.height));
-  if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
-    cannot_write(file, st);
-  }
-  {
-    ContextPtr cr(cairo_create(surface.get()));
-    draw(cr.get());
-    if (auto st = cairo_status(cr.get()); st != CAIRO_STATUS_SUCCESS) cannot_write(file, st);
-  }
-  cairo_surface_flush(surface.get());
-  if (auto st = cairo_surface_write_to_png(surface.get(), file.string().c_str());
-      st != CAIRO_STATUS_SUCCESS) {
-    cannot_write(file, st);
-  }
-}
-
-// Cairo numbers SVG surfaces with a process-wide counter ("surface1933"); renumber them in
-// order of appearance so that the same picture gives the same bytes, whatever was drawn before.
-std::string renumber_surfaces(const std::string& svg) {
-  static constexpr std::string_view key = "surface";
-  std::string out;
-  out.reserve(svg.size());
-  std::vector<std::string> seen;
-  std::size_t i = 0;
-  while (i < svg.size()) {
-    const std::size_t hit = svg.find(key, i);
-    if (hit == std::string::npos) break;
-    std::size_t end = hit + key.size();
-    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
-    out.append(svg, i, hit + key.size() - i);
-    if (end > hit + key.size()) {
-      const std::string number = svg.substr(hit + key.size(), end - hit - key.size());
-      auto it = std::find(seen.begin(), seen.end(), number);
-      if (it == seen.end()) it = seen.insert(seen.end(), number);
-      out += std::to_string(it - seen.begin() + 1);
-    }
-    i = end;
-  }
-  out.append(svg, i, std::string::npos);
-  return out;
-}
-
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-template <typename Draw>
-void write_svg(const Field& field, const fs::path& file, const RenderOptions& options, Draw draw) {
-  const PixelSize size = picture_size(field, options);
-  std::string svg;
-  {
-    SurfacePtr surface(
-        cairo_svg_surface_create_for_stream(append_to_string, &svg, size.width, size.height));
-    if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
-      cannot_write(file, st);
-    }
-    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-    {
-      ContextPtr cr(cairo_create(surface.get()));
-      draw(cr.get());
-      if (auto st = cairo_status(cr.get()); st != CAIRO_STATUS_SUCCESS) cannot_write(file, st);
-    }
-    cairo_surface_finish(surface.get());
-    if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
-      cannot_write(file, st);
-    }
-  }
-  svg = renumber_surfaces(svg);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (out) out.write(svg.data(), static_cast<std::streamsize>(svg.size()));
-  if (out) out.close();
-  if (!out) cannot_write(file, CAIRO_STATUS_WRITE_ERROR);
-}
-
 }  // namespace
 
 Scene scene_of(const WorldConfig& config) {
@@ -654,47 +559,6 @@ void render_trace_png(const Scene& scene, const std::vector<Snapshot>& run,
 void render_trace_svg(const Scene& scene, const std::vector<Snapshot>& run,
                       const std::filesystem::path& file, const RenderOptions& options) {
   write_svg(scene.field, file, options, [&](cairo_t* cr) { draw_trace(cr, scene, run, options); });
-}
-
-std::optional<Colour> Picture::at(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
-  return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                static_cast<std::size_t>(x)];
-}
-
-std::optional<Picture> read_png(const std::filesystem::path& png) {
-  SurfacePtr surface(cairo_image_surface_create_from_png(png.string().c_str()));
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) return std::nullopt;
-  const cairo_format_t format = cairo_image_surface_get_format(surface.get());
-  if (format != CAIRO_FORMAT_ARGB32 && format != CAIRO_FORMAT_RGB24) return std::nullopt;
-  cairo_surface_flush(surface.get());
-  Picture out;
-  out.width = cairo_image_surface_get_width(surface.get());
-  out.height = cairo_image_surface_get_height(surface.get());
-  out.pixels.reserve(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height));
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  for (int y = 0; y < out.height; ++y) {
-    const unsigned char* row = data + static_cast<std::ptrdiff_t>(y) * stride;
-    for (int x = 0; x < out.width; ++x) {
-      std::uint32_t v = 0;  // native-endian 0xAARRGGBB, premultiplied
-      std::memcpy(&v, row + static_cast<std::ptrdiff_t>(x) * 4, sizeof v);
-      const double a = format == CAIRO_FORMAT_ARGB32 ? ((v >> 24) & 0xffu) / 255.0 : 1.0;
-      if (a <= 0.0) {
-        out.pixels.push_back({0.0, 0.0, 0.0, 0.0});
-        continue;
-      }
-      const auto channel = [&](int shift) { return ((v >> shift) & 0xffu) / 255.0 / a; };
-      out.pixels.push_back({channel(16), channel(8), channel(0), a});
-    }
-  }
-  return out;
-}
-
-std::optional<Colour> pixel_at(const std::filesystem::path& png, int x, int y) {
-  const std::optional<Picture> picture = read_png(png);
-  if (!picture) return std::nullopt;
-  return picture->at(x, y);
 }
 
 }  // namespace csf::sim
