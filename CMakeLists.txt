@@ -38,6 +38,7 @@ add_subdirectory(dsl)
 add_subdirectory(sim)
 add_subdirectory(perception)
 add_subdirectory(apps)
+add_subdirectory(plugins)
 
 if(CSF_BUILD_EXAMPLES)
   add_subdirectory(examples/hello_skill)

@@ -10,7 +10,8 @@ add_executable(csf
   src/fmt_command.cpp
   src/graph_command.cpp
   src/sim_command.cpp
-  src/fuse_command.cpp)
+  src/fuse_command.cpp
+  src/fuse_pictures.cpp)
 target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim csf::perception CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 set_target_properties(csf PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin

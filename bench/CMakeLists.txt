@@ -31,6 +31,13 @@ add_executable(perception_bench perception_bench.cpp)
 target_link_libraries(perception_bench PRIVATE csf::perception benchmark::benchmark_main csf_warnings)
 set_target_properties(perception_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# One localization update: line matching with the Kalman filter, and Monte-Carlo localization,
+# on simulated scans.
+add_executable(localization_bench line_localization_bench.cpp mcl_bench.cpp pole_lines_bench.cpp)
+target_link_libraries(localization_bench PRIVATE csf::perception csf::sim benchmark::benchmark_main
+                                                 csf_warnings)
+set_target_properties(localization_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
 # build/<preset>/bench/kernel_bench.json.
 add_custom_target(bench
@@ -40,7 +47,9 @@ add_custom_target(bench
   COMMAND sim_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/sim_bench.json
   COMMAND perception_bench --benchmark_format=json
                            --benchmark_out=${CMAKE_BINARY_DIR}/bench/perception_bench.json
-  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench perception_bench
+  COMMAND localization_bench --benchmark_format=json
+                             --benchmark_out=${CMAKE_BINARY_DIR}/bench/localization_bench.json
+  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench perception_bench localization_bench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
   USES_TERMINAL

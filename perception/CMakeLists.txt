@@ -14,6 +14,14 @@ add_library(csf_perception STATIC
   src/player_tracker.cpp
   src/player_extraction.cpp
   src/fusion_replay.cpp
+  # Self-localization (paper III-A): lines from scans, matching, Kalman filter; MCL.
+  src/line_extraction.cpp
+  src/line_matching.cpp
+  src/pose_filter.cpp
+  src/laser_localizer.cpp
+  src/pole_lines.cpp
+  src/likelihood_field.cpp
+  src/mcl.cpp
 )
 add_library(csf::perception ALIAS csf_perception)
 target_include_directories(csf_perception PUBLIC

@@ -5,6 +5,7 @@ find_package(box2d REQUIRED)
 
 add_library(csf_sim STATIC
   src/field.cpp
+  src/field_outline.cpp
   src/drive.cpp
   src/validate.cpp
   src/world_build.cpp
@@ -15,6 +16,9 @@ add_library(csf_sim STATIC
   src/scenario_run.cpp
   src/json_lines.cpp
   src/channel.cpp
+  # What simulated sensor plugins read, and the host running kernel players in the world.
+  src/sensor_link.cpp
+  src/team_host.cpp
 )
 add_library(csf::sim ALIAS csf_sim)
 target_include_directories(csf_sim PUBLIC
@@ -25,6 +29,16 @@ target_link_libraries(csf_sim
   PUBLIC csf::kernel
   PRIVATE box2d::box2d fmt::fmt csf_warnings)
 set_target_properties(csf_sim PROPERTIES EXPORT_NAME sim)
+
+# What the simulated sensor plugins see of the simulator: the header csf/sim/sensor_link.hpp
+# (an abstract sensor source and the SimulatedRobot representation), nothing to link but the
+# kernel. A plugin links this, never csf::sim (Box2D, Cairo, a static library).
+add_library(csf_sim_link INTERFACE)
+add_library(csf::sim_link ALIAS csf_sim_link)
+target_include_directories(csf_sim_link INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(csf_sim_link INTERFACE csf::kernel)
 
 # Sensor models (laser, ball sensor, odometry): see include/csf/sim/sensors.hpp.
 target_sources(csf_sim PRIVATE
@@ -47,6 +61,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_sources(csf_sim PRIVATE
   src/render.cpp
+  src/render_heatmap.cpp
   src/render_read.cpp
   src/picture_files.cpp
 )

@@ -43,7 +43,7 @@ gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 # The csf command, run as a user runs it.
 add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp
   apps/fuse_cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+target_link_libraries(cli_tests PRIVATE csf::sim GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
   CSF_EXECUTABLE="$<TARGET_FILE:csf>"
@@ -77,8 +77,12 @@ add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.c
   sim/channel_test.cpp
   sim/sensors_test.cpp
   sim/referee_test.cpp
-  sim/render_test.cpp)
+  sim/render_test.cpp
+  sim/team_host_test.cpp
+  sim/field_outline_test.cpp)
 target_compile_definitions(sim_tests PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+target_compile_definitions(sim_tests PRIVATE CSF_SIM_SENSORS_PLUGIN="$<TARGET_FILE:csf_sim_sensors>")
+add_dependencies(sim_tests csf_sim_sensors)
 target_link_libraries(sim_tests PRIVATE csf::sim GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
                                         csf_warnings)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -94,8 +98,22 @@ add_executable(perception_tests
   perception/player_track_test.cpp
   perception/player_tracker_test.cpp
   perception/fusion_replay_test.cpp
-  perception/player_extraction_test.cpp)
+  perception/player_extraction_test.cpp
+  perception/line_extraction_test.cpp
+  perception/line_localization_test.cpp
+  perception/pole_lines_test.cpp
+  perception/mcl_test.cpp)
 target_link_libraries(perception_tests PRIVATE csf::perception csf::sim GTest::gtest_main GTest::gmock
                                                nlohmann_json::nlohmann_json csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(perception_tests DISCOVERY_MODE PRE_TEST)
+
+# The whole perception stack of section III through the plugins users get, in a simulated
+# minute of play (TeamHost): localization, ball fusion, identity, rejected share.
+add_executable(integration_tests integration/perception_stack_test.cpp)
+target_link_libraries(integration_tests PRIVATE csf::sim csf::global_integration_api GTest::gtest_main
+                                                csf_warnings)
+target_compile_definitions(integration_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}")
+add_dependencies(integration_tests csf_sim_sensors csf_localization csf_world_model
+                 csf_global_integration)
+gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)

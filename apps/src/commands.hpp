@@ -71,6 +71,11 @@ struct FuseOptions {
   std::filesystem::path config;  // TOML with [ball_filter] and [player_tracker]; empty: defaults
   std::filesystem::path output;  // fused world, JSON lines; "-": stdout
   bool quiet = false;            // no summary on stderr
+  // Pictures of the ball filter's Markov grid (Fig. 8 of the paper), one PNG per `grid_every`
+  // simulated seconds, into this directory; empty: none.
+  std::filesystem::path grid_pictures;
+  double grid_every = 1.0;     // s
+  std::string field = "2001";  // the field drawn under the grid: 2001 (walls) or 2002 (poles)
 };
 /// 0 ok, 1 a malformed input line (skipped, the rest is fused) or a bad config, 2 usage or I/O.
 int fuse_command(const FuseOptions& options);

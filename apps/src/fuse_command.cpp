@@ -4,10 +4,12 @@
 
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "csf/error.hpp"
 #include "csf/perception/fusion_replay.hpp"
+#include "fuse_pictures.hpp"
 
 namespace csf::app {
 
@@ -36,10 +38,32 @@ int fuse_command(const FuseOptions& options) {
     }
     out = &file;
   }
+  std::optional<GridPictures> pictures;
+  perception::StepObserver on_step;
+  if (!options.grid_pictures.empty()) {
+    try {
+      pictures.emplace(
+          options.grid_pictures, options.grid_every,
+          options.field == "2002" ? sim::Field::rules_2002() : sim::Field::rules_2001());
+    } catch (const Error& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return 2;
+    }
+    on_step = [&](const perception::FusionStep& step) { (*pictures)(step); };
+  }
   const std::string input = options.input.string();
-  const auto summary = perception::replay_fusion(in, *out, config, [&](const std::string& m) {
-    fmt::print(stderr, "error: {}: {} (line skipped)\n", input, m);
-  });
+  perception::ReplaySummary summary;
+  try {
+    summary = perception::replay_fusion(
+        in, *out, config,
+        [&](const std::string& m) {
+          fmt::print(stderr, "error: {}: {} (line skipped)\n", input, m);
+        },
+        on_step);
+  } catch (const Error& e) {  // a picture that cannot be written
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  }
   out->flush();
   if (!*out) {
     fmt::print(stderr, "error: {}: write failed\n", options.output.string());
@@ -55,6 +79,10 @@ int fuse_command(const FuseOptions& options) {
                "rejected ({:.1f}%)\n",
                summary.records, summary.lines_skipped, summary.output_lines, summary.ball_rejected,
                summary.ball_sightings, share);
+    if (pictures) {
+      fmt::print(stderr, "{} grid pictures written to {}\n", pictures->written(),
+                 options.grid_pictures.string());
+    }
   }
   return summary.lines_skipped > 0 ? 1 : 0;
 }

@@ -141,6 +141,16 @@ int main(int argc, char** argv) {
                    "{x, y, vx, vy} or null, \"players\": [{id, x, y, team}], \"rejected\": "
                    "[{robot, kind}]}")
       ->required();
+  fuse_cmd->add_option("--grid-pictures", fuse.grid_pictures,
+                       "Write pictures of the ball filter's position probability grid (like Fig. "
+                       "8 of the paper) with the sightings and the fused ball into this "
+                       "directory, as grid_<t in ms>.png");
+  fuse_cmd
+      ->add_option("--grid-every", fuse.grid_every,
+                   "Simulated seconds between two grid pictures (default 1; 0: every step)")
+      ->check(CLI::NonNegativeNumber);
+  fuse_cmd->add_option("--field", fuse.field, "Field drawn under the grid: 2001 or 2002")
+      ->check(CLI::IsMember({"2001", "2002"}));
   fuse_cmd->add_flag("-q,--quiet", fuse.quiet, "No summary on stderr");
 
   auto* ebn_cmd = app.add_subcommand("ebn", "Work with behavior networks");

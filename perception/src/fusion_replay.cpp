@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -252,6 +253,16 @@ std::optional<std::string> FusionReplay::feed(const FusionRecord& r) {
       ++rejected_total_;
       rejected_.push_back(r.robot);
     }
+    if (observer_) step_.sightings.push_back({r.robot, r.pose, *r.ball, result.fused});
+  }
+  if (observer_) {
+    auto& reporters = step_.reporters;
+    const auto same = [&](const auto& e) { return e.first == r.robot; };
+    if (auto it = std::find_if(reporters.begin(), reporters.end(), same); it != reporters.end()) {
+      it->second = r.pose;
+    } else {
+      reporters.emplace_back(r.robot, r.pose);
+    }
   }
 
   // The own pose has no speeds in the input: x, y, θ get the own σ's, v and ω the unknown ones
@@ -310,6 +321,12 @@ std::string FusionReplay::emit(double t_s) {
     first = false;
   }
   out += "]}";
+  if (observer_) {
+    step_.t = t_s;
+    step_.ball = &ball_;
+    observer_(step_);
+    step_ = {};
+  }
   rejected_.clear();
   pending_ = false;
   ++output_lines_;
@@ -317,8 +334,10 @@ std::string FusionReplay::emit(double t_s) {
 }
 
 ReplaySummary replay_fusion(std::istream& in, std::ostream& out, const FusionConfig& config,
-                            const std::function<void(const std::string&)>& report) {
+                            const std::function<void(const std::string&)>& report,
+                            const StepObserver& on_step) {
   FusionReplay replay(config);
+  if (on_step) replay.on_step(on_step);
   ReplaySummary s;
   std::string text;
   for (long n = 1; std::getline(in, text); ++n) {

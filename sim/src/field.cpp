@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <string_view>
 
 #include <csf/error.hpp>
@@ -81,6 +82,18 @@ void Field::validate() const {
     const double needed = std::max(goal_depth + wall_thickness, pole_offset + pole_radius);
     require(std::isfinite(runoff) && runoff > needed, "runoff", runoff,
             fmt::format("must exceed {} so that goals and poles lie inside the hall", needed));
+  }
+  // Removed poles: valid, distinct indices into all_poles() (none on the walled field).
+  const std::size_t pole_count = all_poles().size();
+  std::vector<bool> seen(pole_count, false);
+  for (std::size_t k = 0; k < removed_poles.size(); ++k) {
+    const int i = removed_poles[k];
+    const std::string key = fmt::format("removed_poles[{}]", k);
+    require(i >= 0 && static_cast<std::size_t>(i) < pole_count, key, i,
+            pole_count == 0 ? std::string("names a pole, but this field has none")
+                            : fmt::format("must be an index below the {} poles", pole_count));
+    require(!seen[static_cast<std::size_t>(i)], key, i, "removes a pole already removed");
+    seen[static_cast<std::size_t>(i)] = true;
   }
 }
 
@@ -167,6 +180,27 @@ std::vector<Rect> Field::wall_blocks() const {
 }
 
 std::vector<Pole> Field::poles() const {
+  std::vector<Pole> all = all_poles();
+  if (removed_poles.empty()) return all;
+  std::vector<bool> removed(all.size(), false);
+  for (int i : removed_poles) {
+    if (i >= 0 && static_cast<std::size_t>(i) < all.size())
+      removed[static_cast<std::size_t>(i)] = true;
+  }
+  std::vector<Pole> out;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!removed[i]) out.push_back(all[i]);
+  }
+  return out;
+}
+
+void Field::remove_every_other_pole() {
+  removed_poles.clear();
+  const auto n = static_cast<int>(all_poles().size());
+  for (int i = 1; i < n; i += 2) removed_poles.push_back(i);
+}
+
+std::vector<Pole> Field::all_poles() const {
   std::vector<Pole> out;
   if (boundary != Boundary::poles) return out;
   const double px = half_length() + pole_offset, py = half_width() + pole_offset;

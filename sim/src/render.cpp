@@ -19,6 +19,7 @@
 
 #include "cairo_handles.hpp"
 #include "picture_files.hpp"
+#include "render_heatmap.hpp"
 
 namespace csf::sim {
 namespace {
@@ -410,11 +411,12 @@ void draw_state(cairo_t* cr, const Scene& scene, const Snapshot& state,
                 const std::vector<Layer>& layers, const RenderOptions& options) {
   Painter p(cr, scene.field, options);
   p.field();
+  for (const Layer& l : layers) detail::paint_heatmap(cr, scene.field, options, l);
   for (std::size_t i = 0; i < state.robots.size(); ++i) {
     const RobotLook look = look_of(scene, i);
     p.robot(state.robots[i], look, team_colour(look.team));
   }
-  p.ball({state.ball.x, state.ball.y}, scene.ball_radius);
+  if (options.ball) p.ball({state.ball.x, state.ball.y}, scene.ball_radius);
   for (std::size_t i = 0; i < state.robots.size(); ++i) p.label(state.robots[i], look_of(scene, i));
   for (const Layer& l : layers) p.layer(l);
   p.title();
@@ -541,12 +543,14 @@ Colour trace_colour(const Scene& scene, int robot) {
 
 void render_state_png(const Scene& scene, const Snapshot& state, const std::vector<Layer>& layers,
                       const std::filesystem::path& file, const RenderOptions& options) {
+  for (const Layer& l : layers) detail::check_heatmap(l);  // before a file is created
   write_png(scene.field, file, options,
             [&](cairo_t* cr) { draw_state(cr, scene, state, layers, options); });
 }
 
 void render_state_svg(const Scene& scene, const Snapshot& state, const std::vector<Layer>& layers,
                       const std::filesystem::path& file, const RenderOptions& options) {
+  for (const Layer& l : layers) detail::check_heatmap(l);  // before a file is created
   write_svg(scene.field, file, options,
             [&](cairo_t* cr) { draw_state(cr, scene, state, layers, options); });
 }

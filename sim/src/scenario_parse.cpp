@@ -61,7 +61,7 @@ class Parser : detail::TomlReader {
     allow(t, "field.",
           {"variant", "length", "width", "goal_width", "goal_depth", "penalty_area_depth",
            "penalty_area_width", "centre_circle_radius", "pole_spacing", "wall_restitution",
-           "wall_friction"});
+           "wall_friction", "removed_poles", "remove_every_other_pole"});
     Field& f = scenario_.world.field;
     if (auto v = value<std::string>(t, "variant", "field.", "a string (\"2001\" or \"2002\")")) {
       if (*v == "2001") {
@@ -87,9 +87,48 @@ class Parser : detail::TomlReader {
     for (const auto& [key, target] : sizes) {
       if (auto v = number_in(t, key, "field.", 0.01, 100.0)) *target = *v;
     }
+    removed_poles(t, f);
     Surface& walls = scenario_.world.walls;
     if (auto v = number_in(t, "wall_restitution", "field.", 0.0, 1.0)) walls.restitution = *v;
     if (auto v = number_in(t, "wall_friction", "field.", 0.0, 10.0)) walls.friction = *v;
+  }
+
+  // After the sizes, which decide how many poles there are. Indices are checked against the
+  // field by Field::validate (through the World, in place()).
+  void removed_poles(const toml::table& t, Field& f) {
+    if (auto every = value<bool>(t, "remove_every_other_pole", "field.", "true or false")) {
+      if (*every && f.boundary != Boundary::poles) {
+        problem(*t.get("remove_every_other_pole"),
+                "'field.remove_every_other_pole' needs the pole field (variant = \"2002\")");
+      } else if (*every) {
+        f.remove_every_other_pole();
+      }
+    }
+    const toml::node* node = t.get("removed_poles");
+    if (node == nullptr) return;
+    if (t.get("remove_every_other_pole") != nullptr) {
+      problem(*node,
+              "'field.removed_poles' and 'field.remove_every_other_pole' exclude each other");
+      return;
+    }
+    const toml::array* a = node->as_array();
+    std::vector<int> indices;
+    bool ok = a != nullptr;
+    if (a != nullptr) {
+      for (const auto& e : *a) {
+        const auto i = e.value_exact<std::int64_t>();
+        if (!i || *i < 0 || *i > 100000) {
+          ok = false;
+          break;
+        }
+        indices.push_back(static_cast<int>(*i));
+      }
+    }
+    if (!ok) {
+      problem(*node, "'field.removed_poles' must be an array of pole indices (integers >= 0)");
+      return;
+    }
+    f.removed_poles = std::move(indices);
   }
 
   void ball(const toml::table& t) {

@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <csf/sim/field.hpp>
+#include <csf/sim/render.hpp>
+
 #include "apps/run_command.hpp"
 
 namespace {
@@ -116,6 +119,67 @@ TEST_F(FuseCli, BadConfigKeyIsExit1WithPlace) {
   EXPECT_EQ(v.status, 1) << v.out;
   EXPECT_NE(v.out.find("error: player_tracker.track_timeout = 0 must be"), std::string::npos)
       << v.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(FuseCli, GridPicturesShowTheGridAndTheSightings) {
+  const auto obs = write("obs.jsonl", kGood);
+  const auto r = run("fuse --input " + obs + " --output " + path("out.jsonl") +
+                     " --grid-pictures " + path("grid") + " --grid-every 0");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 grid pictures written to " + path("grid")), std::string::npos) << r.out;
+  const fs::path first = fs::path(path("grid")) / "grid_00000000.png";
+  ASSERT_TRUE(fs::exists(first));
+  ASSERT_TRUE(fs::exists(fs::path(path("grid")) / "grid_00000100.png"));
+  const auto picture = csf::sim::read_png(first);
+  ASSERT_TRUE(picture.has_value());
+  const csf::sim::Field field = csf::sim::Field::rules_2001();
+  const auto at = [&](double x, double y) {
+    const Eigen::Vector2d q = csf::sim::to_pixel(field, {x, y});
+    return picture->at(static_cast<int>(q.x()), static_cast<int>(q.y())).value();
+  };
+  // Robot 3's sighting far from the others was rejected: a red dot.
+  const auto rejected = at(-3.0, -2.0);
+  EXPECT_GT(rejected.r, 0.9);
+  EXPECT_LT(rejected.g, 0.2);
+  // Away from everything the grid is nearly empty after two agreeing sightings: carpet.
+  const auto empty = at(3.5, -2.0);
+  EXPECT_NEAR(empty.g, csf::sim::colours::carpet.g, 0.05);
+  // Around the fused ball (1.0, 0.5) the grid's peak shows as yellow heat over the carpet; far
+  // from every sighting there is none.
+  const auto yellow_pixels = [&](double x, double y) {
+    int n = 0;
+    for (double dx = -0.35; dx <= 0.35; dx += 0.0125) {
+      for (double dy = -0.35; dy <= 0.35; dy += 0.0125) {
+        const auto c = at(x + dx, y + dy);
+        if (c.r > 0.6 && c.g > 0.6 && c.b < 0.4) ++n;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(yellow_pixels(1.0, 0.5), 20);
+  EXPECT_EQ(yellow_pixels(3.0, -1.0), 0);
+
+  // One picture a second: only the first step.
+  const auto once = run("fuse -q --input " + obs + " --output " + path("out.jsonl") +
+                        " --grid-pictures " + path("once"));
+  ASSERT_EQ(once.status, 0) << once.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(path("once")), fs::directory_iterator{}), 1);
+}
+
+TEST_F(FuseCli, GridPicturesIntoAFileIsExit2) {
+  const auto obs = write("obs.jsonl", kGood);
+  const auto r =
+      run("fuse --input " + obs + " --output " + path("out.jsonl") + " --grid-pictures " + obs);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot create directory"), std::string::npos) << r.out;
+  EXPECT_EQ(run("fuse --input " + obs + " --output " + path("out.jsonl") + " --grid-pictures " +
+                path("g") + " --field 2003")
+                .status,
+            2);
 }
 
 }  // namespace

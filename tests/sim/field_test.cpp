@@ -2,9 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include <csf/error.hpp>
 #include <csf/sim/field.hpp>
+#include <csf/sim/scenario.hpp>
+#include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 
 namespace {
@@ -128,6 +132,106 @@ TEST(Field, BadFiguresNameTheKeyAndTheValue) {
   f.runoff = 0.3;
   EXPECT_EQ(message(f),
             "field.runoff = 0.3 must exceed 0.7 so that goals and poles lie inside the hall");
+}
+
+// Removed poles (paper III-A: the rules might cut the number of poles "in half"): the standing
+// ones are all_poles() without the removed indices, in order; the world and the laser see only
+// those.
+TEST(Field, RemovedPolesLeaveTheOthersStandingInTheirOrder) {
+  Field f = Field::rules_2002();
+  const auto all = f.all_poles();
+  ASSERT_EQ(all.size(), 60u);  // 2 × 24 on the side lines, 4 × 3 on the end lines
+  EXPECT_EQ(f.poles().size(), all.size());
+  f.remove_every_other_pole();
+  f.validate();
+  ASSERT_EQ(f.removed_poles.size(), 30u);
+  const auto standing = f.poles();
+  ASSERT_EQ(standing.size(), 30u);
+  for (std::size_t k = 0; k < standing.size(); ++k) {
+    EXPECT_EQ(standing[k].centre, all[2 * k].centre) << k;  // the even indices stand
+  }
+  EXPECT_EQ(f.all_poles().size(), 60u);  // the full set is unchanged
+  f.removed_poles = {0, 59};
+  f.validate();
+  ASSERT_EQ(f.poles().size(), 58u);
+  EXPECT_EQ(f.poles().front().centre, all[1].centre);
+  EXPECT_EQ(f.poles().back().centre, all[58].centre);
+  EXPECT_TRUE(Field::rules_2001().all_poles().empty());
+}
+
+TEST(Field, TheLaserSeesThroughWhereAPoleWasRemoved) {
+  csf::sim::WorldConfig config;
+  config.field = Field::rules_2002();
+  config.field.remove_every_other_pole();
+  config.ball_position = {-4.0, -2.0};
+  const auto all = config.field.all_poles();
+  // Poles 2 (standing) and 3 (removed) on the +y side line; the robot 0.55 m inside the line
+  // (0.5 m in front of the pole surface), facing it.
+  ASSERT_DOUBLE_EQ(all[2].centre.y(), 2.55);
+  ASSERT_DOUBLE_EQ(all[3].centre.y(), 2.55);
+  csf::sim::World world(config);
+  csf::sim::RobotConfig robot;
+  robot.pose = {all[2].centre.x(), 2.0, std::numbers::pi / 2};
+  world.add_robot(robot);
+  csf::sim::SensorSuite suite(world, {}, 3);
+  const csf::TimePoint now{};
+  const auto centre_beam = [&] { return suite.laser(0, now).ranges[180]; };
+  EXPECT_NEAR(centre_beam(), 0.5, 0.04);  // the standing pole
+  world.place_robot(0, {all[3].centre.x(), 2.0, std::numbers::pi / 2});
+  // The removed pole: the beam goes on to the hall barrier, runoff beyond the line.
+  EXPECT_NEAR(centre_beam(), 0.5 + config.field.runoff, 0.04);
+}
+
+TEST(Field, BadRemovedPolesNameTheKeyAndTheValue) {
+  const auto message = [](const Field& f) -> std::string {
+    try {
+      f.validate();
+    } catch (const csf::Error& e) {
+      EXPECT_EQ(e.code(), csf::ErrorCode::config_invalid);
+      return e.what();
+    }
+    return "no error";
+  };
+  Field f = Field::rules_2002();
+  f.removed_poles = {3, 60};
+  EXPECT_EQ(message(f), "field.removed_poles[1] = 60 must be an index below the 60 poles");
+  f.removed_poles = {-1};
+  EXPECT_EQ(message(f), "field.removed_poles[0] = -1 must be an index below the 60 poles");
+  f.removed_poles = {4, 7, 4};
+  EXPECT_EQ(message(f), "field.removed_poles[2] = 4 removes a pole already removed");
+  Field walls = Field::rules_2001();
+  walls.removed_poles = {0};
+  EXPECT_EQ(message(walls), "field.removed_poles[0] = 0 names a pole, but this field has none");
+}
+
+TEST(Field, ScenarioFilesRemovePoles) {
+  const auto parse = [](const std::string& text) {
+    return csf::sim::parse_scenario_string(text, "poles.toml");
+  };
+  auto every = parse("[field]\nvariant = \"2002\"\nremove_every_other_pole = true\n");
+  ASSERT_TRUE(every.ok()) << every.problems.front().message;
+  EXPECT_EQ(every.scenario->world.field.removed_poles.size(), 30u);
+  EXPECT_EQ(every.scenario->world.field.poles().size(), 30u);
+  auto listed = parse("[field]\nvariant = \"2002\"\nremoved_poles = [0, 5, 17]\n");
+  ASSERT_TRUE(listed.ok()) << listed.problems.front().message;
+  EXPECT_EQ(listed.scenario->world.field.removed_poles, (std::vector<int>{0, 5, 17}));
+
+  const auto first_problem = [&](const std::string& text) -> std::string {
+    const auto parsed = parse(text);
+    return parsed.ok() ? "no problem" : parsed.problems.front().message;
+  };
+  EXPECT_NE(first_problem("[field]\nvariant = \"2002\"\nremoved_poles = [1, 99]\n")
+                .find("field.removed_poles[1] = 99 must be an index below the 60 poles"),
+            std::string::npos);
+  EXPECT_NE(first_problem("[field]\nvariant = \"2002\"\nremoved_poles = [1, -2]\n")
+                .find("'field.removed_poles' must be an array of pole indices"),
+            std::string::npos);
+  EXPECT_NE(first_problem("[field]\nremove_every_other_pole = true\n").find("needs the pole field"),
+            std::string::npos);
+  EXPECT_NE(first_problem("[field]\nvariant = \"2002\"\nremove_every_other_pole = true\n"
+                          "removed_poles = [1]\n")
+                .find("exclude each other"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -288,6 +288,92 @@ TEST_F(RenderTest, LayersAreDrawnOnTopInTheirColours) {
   EXPECT_TRUE(same_colour(colour_at(file("faint.png"), scene.field, {2.5, 1.6}), want, 3.0 / 255));
 }
 
+TEST_F(RenderTest, HeatmapCellsAreOpaqueInProportionToTheirValue) {
+  WorldConfig config = two_robot_config();
+  config.ball_position = {3.0, 2.0};
+  const csf::sim::World world(config);
+  const Scene scene = csf::sim::scene_of(config);
+  csf::sim::Layer grid = layer("grid", {1.0, 1.0, 0.0, 1.0});
+  // 4 × 2 cells of 0.5 m from (-1, -1): the peak cell (3, 1) covers [0.5, 1] × [-0.5, 0].
+  grid.heatmap = csf::sim::Heatmap{.x_min = -1.0,
+                                   .y_min = -1.0,
+                                   .cell = 0.5,
+                                   .columns = 4,
+                                   .rows = 2,
+                                   .values = {0, 0, 0, 0, 0, 0, 0.5, 1.0}};
+  const fs::path png = file("heat.png");
+  csf::sim::render_state_png(scene, csf::sim::snapshot(world), {grid}, png, labelled(false));
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {0.75, -0.25}), grid.colour));
+  // Half the peak: half yellow over the carpet.
+  const Colour half = {(1.0 + colours::carpet.r) / 2, (1.0 + colours::carpet.g) / 2,
+                       colours::carpet.b / 2};
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {0.25, -0.25}), half, 3.0 / 255));
+  // A zero cell and the world outside the grid show the carpet.
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {-0.75, -0.75}), colours::carpet));
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {1.25, -0.25}), colours::carpet));
+  // gamma 0.5: the half cell shows at √0.5 of the colour.
+  grid.heatmap->gamma = 0.5;
+  csf::sim::render_state_png(scene, csf::sim::snapshot(world), {grid}, file("gamma.png"),
+                             labelled(false));
+  const double a = std::sqrt(0.5);
+  const Colour lifted = {a + (1 - a) * colours::carpet.r, a + (1 - a) * colours::carpet.g,
+                         (1 - a) * colours::carpet.b};
+  EXPECT_TRUE(
+      same_colour(colour_at(file("gamma.png"), scene.field, {0.25, -0.25}), lifted, 3.0 / 255));
+  // The robots are drawn over the heat map.
+  csf::sim::Layer everywhere = layer("everywhere", {1.0, 1.0, 0.0, 1.0});
+  everywhere.heatmap = csf::sim::Heatmap{.x_min = -4.5,
+                                         .y_min = -2.5,
+                                         .cell = 0.1,
+                                         .columns = 90,
+                                         .rows = 50,
+                                         .values = std::vector<double>(4500, 1.0)};
+  csf::sim::render_state_png(scene, csf::sim::snapshot(world), {everywhere}, file("all.png"));
+  EXPECT_FALSE(
+      same_colour(colour_at(file("all.png"), scene.field, {-1.5, 1.0}), everywhere.colour));
+  EXPECT_TRUE(same_colour(colour_at(file("all.png"), scene.field, {2.0, 0.0}), everywhere.colour));
+}
+
+TEST_F(RenderTest, TheBallCanBeLeftOut) {
+  const WorldConfig config = two_robot_config();
+  const csf::sim::World world(config);
+  const Scene scene = csf::sim::scene_of(config);
+  RenderOptions no_ball = labelled(false);
+  no_ball.ball = false;
+  csf::sim::render_state_png(scene, csf::sim::snapshot(world), {}, file("no_ball.png"), no_ball);
+  EXPECT_TRUE(
+      same_colour(colour_at(file("no_ball.png"), scene.field, {0.6, 0.4}), colours::carpet));
+}
+
+TEST_F(RenderTest, MalformedHeatmapIsAClearErrorAndWritesNothing) {
+  const WorldConfig config = two_robot_config();
+  const csf::sim::World world(config);
+  const Scene scene = csf::sim::scene_of(config);
+  csf::sim::Layer grid = layer("grid", {1.0, 1.0, 0.0, 1.0});
+  grid.heatmap = csf::sim::Heatmap{.cell = 0.5, .columns = 4, .rows = 2, .values = {1.0, 2.0}};
+  for (const char* name : {"bad.png", "bad.svg"}) {
+    const fs::path out = file(name);
+    try {
+      if (out.extension() == ".png") {
+        csf::sim::render_state_png(scene, csf::sim::snapshot(world), {grid}, out);
+      } else {
+        csf::sim::render_state_svg(scene, csf::sim::snapshot(world), {grid}, out);
+      }
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const csf::Error& e) {
+      EXPECT_EQ(e.code(), csf::ErrorCode::config_invalid);
+      EXPECT_NE(std::string(e.what()).find("layer 'grid': heat map has 2 values for 4 × 2 cells"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out)) << name;
+  }
+  grid.heatmap->values = {0, 0, 0, 0, 0, 0, -1.0, 0};
+  EXPECT_THROW(
+      csf::sim::render_state_png(scene, csf::sim::snapshot(world), {grid}, file("neg.png")),
+      csf::Error);
+}
+
 TEST_F(RenderTest, SvgIsWritten) {
   const WorldConfig config = two_robot_config();
   const csf::sim::World world(config);

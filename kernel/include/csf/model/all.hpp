@@ -1,6 +1,7 @@
 #pragma once
 // Every representation the kernel defines.
 #include "csf/model/geometry.hpp"
+#include "csf/model/localization.hpp"
 #include "csf/model/motion.hpp"
 #include "csf/model/role.hpp"
 #include "csf/model/sensors.hpp"

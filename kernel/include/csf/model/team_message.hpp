@@ -58,5 +58,6 @@ struct TeamOutbox {
 }  // namespace csf::model
 
 CSF_REPRESENTATION(csf::model::TeamMessage, "csf.model.TeamMessage");
+CSF_REPRESENTATION(csf::model::GlobalModel, "csf.model.GlobalModel");
 CSF_REPRESENTATION(csf::model::TeamInbox, "csf.model.TeamInbox");
 CSF_REPRESENTATION(csf::model::TeamOutbox, "csf.model.TeamOutbox");

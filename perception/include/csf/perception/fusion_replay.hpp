@@ -58,6 +58,24 @@ struct FusionConfig {
 FusionConfig parse_fusion_config(const std::filesystem::path& file);
 FusionConfig parse_fusion_config_string(std::string_view text, const std::string& source_name);
 
+/// One ball sighting of a step, as the filter judged it.
+struct StepSighting {
+  int robot = 0;
+  csf::model::Pose2D pose;  // the reporting robot's pose
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+  bool fused = false;  // false: rejected as an outlier (or stale)
+};
+
+/// The filters' state right after all records of one t were integrated and the tracks predicted
+/// to t: what a picture of the step shows (the Markov grid of Fig. 8, the sightings, the poses).
+struct FusionStep {
+  double t = 0.0;
+  const GlobalBallFilter* ball = nullptr;  // valid during the callback only
+  std::vector<StepSighting> sightings;
+  std::vector<std::pair<int, csf::model::Pose2D>> reporters;  // robot, pose (last record of t)
+};
+using StepObserver = std::function<void(const FusionStep&)>;
+
 /// Feeds records in time order to a GlobalBallFilter and a PlayerTracker and produces one output
 /// line per distinct t.
 class FusionReplay {
@@ -77,6 +95,8 @@ class FusionReplay {
   long ball_sightings() const { return sightings_; }
   long ball_rejected() const { return rejected_total_; }
   long output_lines() const { return output_lines_; }
+  /// Called at every output line, after the step's records were integrated.
+  void on_step(StepObserver observer) { observer_ = std::move(observer); }
 
  private:
   std::string emit(double t);
@@ -87,6 +107,8 @@ class FusionReplay {
   std::optional<double> current_t_;
   bool pending_ = false;
   std::vector<int> rejected_;  // robots whose ball sightings at current_t_ were rejected
+  StepObserver observer_;
+  FusionStep step_;  // what current_t_ has seen so far, for the observer
   long records_ = 0, sightings_ = 0, rejected_total_ = 0, output_lines_ = 0;
 };
 
@@ -100,7 +122,9 @@ struct ReplaySummary {
 
 /// Reads JSON lines from `in`, writes output lines to `out`; each skipped line's message goes to
 /// `report` ("line N: ..."). Empty (whitespace-only) lines are ignored.
+/// `on_step`, if set, sees every step (FusionReplay::on_step).
 ReplaySummary replay_fusion(std::istream& in, std::ostream& out, const FusionConfig& config,
-                            const std::function<void(const std::string&)>& report);
+                            const std::function<void(const std::string&)>& report,
+                            const StepObserver& on_step = {});
 
 }  // namespace csf::perception

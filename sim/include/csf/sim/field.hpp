@@ -91,6 +91,12 @@ struct Field {
   // Without walls, robots and ball may leave the field; a barrier this far outside the lines (the
   // hall) keeps the simulated world finite. Not part of the rules.
   double runoff = 1.0;  // m
+  // Poles taken away from the 2002 boundary: indices into all_poles(). The paper adopted
+  // Monte-Carlo localization "in anticipation of further rule changes leading to a reduction of
+  // the number of field poles ... even if the number of poles will be cut in half" (III-A); a
+  // world built with removed poles lets a robot whose map still has all of them be tested.
+  // Only the standing poles (poles()) are built, seen by the laser and drawn.
+  std::vector<int> removed_poles;
 
   /// The 2001 field with walls (the defaults above).
   static Field rules_2001() { return Field{}; }
@@ -123,8 +129,15 @@ struct Field {
   /// The solid walls as rectangles: the boundary walls (2001 only), the goals' side and back
   /// walls (both variants) and the hall barrier (2002 only). Rectangles may overlap at corners.
   std::vector<Rect> wall_blocks() const;
-  /// The boundary poles (2002 only; empty for walls), in a fixed order.
+  /// The standing boundary poles (2002 only; empty for walls): all_poles() without
+  /// removed_poles, in the same order.
   std::vector<Pole> poles() const;
+  /// Every boundary pole the rules place (2002 only; empty for walls), in a fixed order: the
+  /// +y side line from +x to −x, the −y side line likewise, then the end lines from each corner
+  /// towards the goal (+x+y, +x−y, −x+y, −x−y).
+  std::vector<Pole> all_poles() const;
+  /// Sets removed_poles to every odd index of all_poles(): half the poles stand.
+  void remove_every_other_pole();
   /// The white lines: outer lines, centre line, penalty areas (the centre circle is
   /// centre_circle_radius around the origin).
   std::vector<Segment> line_markings() const;

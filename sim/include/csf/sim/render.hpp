@@ -21,6 +21,20 @@ struct Colour {
   double r = 0.0, g = 0.0, b = 0.0, a = 1.0;  // each in [0, 1]
 };
 
+/// A scalar field over a grid of square cells (a position probability grid, Fig. 8), drawn as a
+/// heat map in the layer's colour: each cell's opacity is its value over the largest value, times
+/// the colour's alpha, raised to `gamma` (below 1 lifts faint cells: a probability grid's second
+/// mode can be a thousand times below its peak and still matter). Cell (ix, iy) covers [x_min +
+/// ix·cell, +cell) × [y_min + iy·cell, +cell); values are row-major (iy · columns + ix). Drawn over
+/// the field, under the robots.
+struct Heatmap {
+  double x_min = 0.0, y_min = 0.0;  // m, corner of cell (0, 0)
+  double cell = 0.1;                // m
+  int columns = 0, rows = 0;
+  std::vector<double> values;  // columns × rows, ≥ 0
+  double gamma = 1.0;          // > 0
+};
+
 /// Extra things to draw over a state, in world coordinates: segments (laser beams, a line
 /// detection) and points (percepts, particles). Drawn in order, after the robots and the ball.
 struct Layer {
@@ -30,6 +44,7 @@ struct Layer {
   double point_radius_m = 0.05;  // of points
   std::vector<Segment> segments;
   std::vector<Eigen::Vector2d> points;
+  std::optional<Heatmap> heatmap;  // a wrong size (values ≠ columns × rows) is csf::Error
 };
 
 /// What does not change during a run: the field, the ball size and the robots' looks.
@@ -51,6 +66,7 @@ struct RenderOptions {
   double pixels_per_metre = 80.0;  // in (0, 1000]; otherwise csf::Error(config_invalid)
   bool labels = true;              // robot names next to the robots
   std::string title;               // top left, e.g. the scenario and the time; empty: none
+  bool ball = true;                // draw Snapshot::ball (off for pictures of estimates)
 };
 
 /// The state colours, fixed so that tests and people can find things by colour.

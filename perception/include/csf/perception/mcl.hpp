@@ -1,0 +1,199 @@
+#pragma once
+// Monte-Carlo localization (paper III-A: "In anticipation of further rule changes leading to a
+// reduction of the number of field poles the monte-carlo-localization technique [Thrun et al.,
+// Robust Monte Carlo localization for mobile robots] was adopted as a localization method which
+// will still be applicable, even if the number of poles will be cut in half."). The paper gives
+// no details; this is the textbook filter of Thrun, Burgard, Fox, Probabilistic Robotics (2005),
+// "PR" below, and every figure is assumed unless said otherwise.
+//
+// A particle filter over the pose (x, y, θ) in the global frame:
+//  - motion update from two consecutive odometry poses: their relative motion in the robot frame
+//    (forward d_x, sideways d_y, turn d_θ) is applied to every particle with Gaussian noise whose
+//    standard deviation grows with the translation and the rotation (PR 5.4's odometry model in
+//    its "relative pose" form, which stays well defined for turns on the spot and reversing):
+//      σ_trans = a_tt·|d| + a_tr·|d_θ| + σ_trans_min,  σ_rot = a_rr·|d_θ| + a_rt·|d| + σ_rot_min;
+//  - measurement update with a subsample of the scan's beams (every k-th, the first one rotating
+//    from scan to scan) through the scan's mount, each scored by the likelihood field
+//    (likelihood_field.hpp); the log-likelihoods are summed per particle (product of beams);
+//  - low-variance resampling (PR table 4.4) when the effective sample size 1/Σw² drops below
+//    resample_threshold·count, or whenever random particles are due;
+//  - Augmented MCL (PR table 8.3): short- and long-term averages w_fast, w_slow of the
+//    measurement likelihood; at a resampling, each new particle is a random one (uniform over the
+//    recovery region) with probability max(0, 1 − w_fast/(injection_ratio·w_slow)), at most
+//    max_random_share (and that share of global_particles is added at random: a displaced robot
+//    needs the density of a global start):
+//    after the robot is displaced the likelihood collapses, w_fast falls below w_slow and fresh
+//    hypotheses are injected. The averaged likelihood is the particle's *mean beam likelihood*,
+//    not the product over beams (an assumed variant): the product over 30 beams spans dozens of
+//    orders of magnitude, which makes the ratio an on/off switch, and a few beams on a robot in
+//    front of the laser would collapse it; the mean drops by about the share of beams that no
+//    longer fit the map;
+//  - global initialisation uniform over a region (the field, or a region such as the own half at
+//    kick-off) with global_particles particles, reduced to `particles` at the first resampling
+//    (more particles are needed to find the pose than to track it, PR 8.3.2).
+//
+// The estimate is the weighted mean of the best cluster, not of the whole cloud: particles are
+// binned (cluster_cell in x, y and cluster_angle in θ), the heaviest bin seeds a mean shift over
+// the particles within cluster_radius / cluster_angle of the mean (3 iterations); its weighted
+// mean and covariance are the pose and covariance. `localized` says that cluster holds at least
+// localized_weight of the weight and is tight (position σ ≤ localized_sigma_xy, heading σ ≤
+// localized_sigma_theta), and that the filter does not suspect itself lost (random particles
+// due, see above); `quality` is the effective sample size over the particle count.
+//
+// Symmetry. The field is point-symmetric for a laser: the goals have the same shape (only their
+// colour differs, which the laser cannot see), and so have the walls and the poles. A pose and
+// its point mirror (−x, −y, θ + π) see identical scans. From a uniform start over the whole
+// field the filter can therefore settle on the mirror; callers must break the symmetry — start in
+// a region that contains only one of the two (the own half at kick-off), or resolve it with the
+// camera's goal colours. Removing poles from the world does not help a map that still has them
+// all: the likelihood field scores only where echoes land, and every standing pole the robot sees
+// from its true pose lies on a mapped pole seen from the mirror pose too (the missing poles are
+// negative information this beam model ignores). Tests assert the true pose or its mirror for a
+// whole-field start.
+//
+// Deterministic: one seeded std::mt19937_64 with this file's own uniform and Gaussian
+// transformations (std distributions differ between standard libraries), particles processed
+// in order.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "csf/model/geometry.hpp"
+#include "csf/model/localization.hpp"
+#include "csf/model/sensors.hpp"
+#include "csf/perception/likelihood_field.hpp"
+
+namespace csf::perception {
+
+/// An axis-aligned region of the global frame, [x_min, x_max] × [y_min, y_max].
+struct MclRegion {
+  double x_min = -4.5, y_min = -2.5, x_max = 4.5, y_max = 2.5;  // the 9 × 5 m field
+};
+
+struct MclConfig {
+  // Particles while tracking (assumed 500: cheap at 30 beams, see the benchmark) and for a
+  // global start (assumed 20000: about one per 0.1 m² × 40° over the own half. Measured: with
+  // 5000 the first resampling often kept only a pose one or two pole spacings (0.4 m) off along
+  // the side line, which fits the 2002 field's periodic poles almost as well, and the filter
+  // stayed there; with 20000, 12 of 12 seeds settled within 2.5 s).
+  int particles = 500;
+  int global_particles = 20000;
+  // Beams per measurement update, spread evenly over the scan (assumed 30: PR's advice to use a
+  // subset, since neighbouring beams are not independent).
+  int beams = 30;
+  // Odometry noise (assumed: about 2.5 × the simulated odometry's 2 % / 5 % slip and its heading
+  // drift, so the cloud covers the real error).
+  double alpha_trans_per_trans = 0.05;  // m per m
+  double alpha_trans_per_rot = 0.02;    // m per rad
+  double alpha_rot_per_rot = 0.1;       // rad per rad
+  double alpha_rot_per_trans = 0.03;    // rad per m
+  // A floor per update, so a stationary cloud keeps its diversity (assumed 5 mm, 0.3°).
+  double min_trans_sigma = 0.005;  // m
+  double min_rot_sigma = 0.005;    // rad
+  // Resample when the effective sample size falls below this share of the count (assumed 0.5,
+  // the common choice).
+  double resample_threshold = 0.5;
+  // Augmented MCL averages (PR table 8.3 requires 0 ≤ α_slow ≪ α_fast; assumed 0.01 and 0.2 at
+  // 10 Hz: time constants of 10 s and 0.5 s). alpha_slow = 0 disables the injection.
+  double alpha_slow = 0.01;
+  double alpha_fast = 0.2;
+  // Random particles are due only when w_fast < injection_ratio · w_slow, then with probability
+  // 1 − w_fast / (injection_ratio · w_slow) (PR's rule is injection_ratio = 1). Assumed 0.8: a
+  // robot close in front of the laser takes some of the beams and lowers the average by about
+  // that share, which should not count as being displaced. Measured on the kidnapping test
+  // (6 seeds per value): 0.5 let 2 of 6 runs on the 2002 field settle for good on a pose one
+  // pole spacing off, whose average is over half the true one; 0.8 recovered in all 6, and the
+  // tests with three robots in view saw no false alarm.
+  double injection_ratio = 0.8;
+  // The injected share is at most this (assumed 0.25: keeps most of a cloud that is only
+  // briefly confused, e.g. by a robot close in front of the laser).
+  double max_random_share = 0.25;
+  // Where the global start spreads the particles.
+  MclRegion region;
+  // Where random particles are injected; none: region.
+  std::optional<MclRegion> recovery_region;
+  // Clustering of the estimate (assumed: a robot's size, and 30°).
+  double cluster_cell = 0.5;    // m
+  double cluster_radius = 0.5;  // m
+  double cluster_angle = 0.5;   // rad
+  // When the estimate counts as localized (assumed).
+  double localized_weight = 0.8;
+  double localized_sigma_xy = 0.15;    // m
+  double localized_sigma_theta = 0.1;  // rad
+
+  /// Keys are "mcl.<key>".
+  void validate() const;
+};
+
+struct Particle {
+  model::Pose2D pose;
+  double weight = 0.0;  // normalised: the weights sum to 1
+};
+
+class MonteCarloLocalizer {
+ public:
+  /// Starts globally (reset_global()). Throws csf::Error(config_invalid) for a bad config or a
+  /// null map.
+  MonteCarloLocalizer(std::shared_ptr<const LikelihoodField> map, MclConfig config,
+                      std::uint64_t seed);
+
+  /// global_particles uniform over config.region (or `region`), headings uniform.
+  void reset_global();
+  void reset_global(const MclRegion& region);
+  /// `particles` around a known pose, Gaussian with σ = (sigma_xy, sigma_xy, sigma_theta).
+  void reset_at(const model::Pose2D& pose, double sigma_xy, double sigma_theta);
+
+  /// Replaces the particle set (restoring a saved state, or a test's cloud); the weights are
+  /// normalised. Throws config_invalid if it is empty, or a weight is negative or not finite, or
+  /// all are 0.
+  void set_particles(std::vector<Particle> particles);
+
+  /// Motion update by the odometry's motion since the previous call (the first call only
+  /// remembers the pose).
+  void predict(const model::Odometry& odometry);
+  /// Measurement update with the scan, then resampling and injection when due.
+  void correct(const model::LaserScan& scan);
+  /// predict, correct, estimate: one cycle.
+  model::SelfLocalization update(const model::Odometry& odometry, const model::LaserScan& scan);
+
+  /// The best cluster's mean and covariance, stamped with the last scan's time: after correct()
+  /// the posterior's, before resampling (injected particles are not yet weighed).
+  model::SelfLocalization estimate() const;
+
+  const std::vector<Particle>& particles() const { return particles_; }
+  double effective_sample_size() const;
+  double w_slow() const { return w_slow_; }
+  double w_fast() const { return w_fast_; }
+  /// Random particles injected at the last resampling, and resamplings so far.
+  int last_injected() const { return last_injected_; }
+  std::int64_t resamplings() const { return resamplings_; }
+  const MclConfig& config() const { return config_; }
+  const LikelihoodField& map() const { return *map_; }
+
+ private:
+  double uniform();   // [0, 1)
+  double gaussian();  // N(0, 1)
+  model::Pose2D random_pose(const MclRegion& region);
+  void resample(double random_share);
+  model::SelfLocalization compute_estimate() const;
+
+  std::shared_ptr<const LikelihoodField> map_;
+  MclConfig config_;
+  std::mt19937_64 engine_;
+  std::vector<Particle> particles_;
+  std::vector<Particle> scratch_;
+  std::vector<double> log_likelihood_;
+  std::optional<model::Pose2D> last_odometry_;
+  TimePoint stamp_{};
+  std::optional<model::SelfLocalization> estimate_;  // of the last correct(), before resampling
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+  int last_injected_ = 0;
+  bool lost_ = false;  // the last correct() found w_fast below injection_ratio · w_slow
+  std::int64_t resamplings_ = 0;
+  std::uint64_t scans_ = 0;
+};
+
+}  // namespace csf::perception

@@ -1,0 +1,3 @@
+# The tree's plugins, one shared library each (see ../shared DESIGN: plugins/<kind>/<name>/).
+add_subdirectory(sensors)
+add_subdirectory(filters)

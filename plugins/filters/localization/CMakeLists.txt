@@ -1,0 +1,18 @@
+# csf_localization: the robot's own pose (paper III-A) — line matching fused with odometry in a
+# Kalman filter (walls 2001, virtual lines between poles 2002) and Monte-Carlo localization.
+csf_add_plugin(NAME csf_localization
+  SOURCES src/plugin.cpp src/field_maps.cpp src/line_localization.cpp
+          src/monte_carlo_localization.cpp
+  LINK csf::perception csf::sim)
+
+if(CSF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(csf_localization_test test/localization_plugin_test.cpp)
+  target_link_libraries(csf_localization_test PRIVATE csf::testing csf::sim GTest::gtest_main
+                                                      csf_warnings)
+  target_compile_definitions(csf_localization_test PRIVATE
+    CSF_LOCALIZATION_PLUGIN="$<TARGET_FILE:csf_localization>")
+  add_dependencies(csf_localization_test csf_localization)
+  gtest_discover_tests(csf_localization_test DISCOVERY_MODE PRE_TEST)
+endif()

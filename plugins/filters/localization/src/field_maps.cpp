@@ -1,0 +1,35 @@
+#include "field_maps.hpp"
+
+#include <fmt/format.h>
+
+#include <csf/error.hpp>
+#include <csf/sim/field_outline.hpp>
+
+namespace csf::localization {
+
+sim::Field field_named(const std::string& name) {
+  if (name == "2001") return sim::Field::rules_2001();
+  if (name == "2002") return sim::Field::rules_2002();
+  throw Error(ErrorCode::parameter_range,
+              fmt::format("field = '{}' must be 2001 (walls) or 2002 (poles)", name));
+}
+
+std::vector<perception::ModelLine> line_model(const sim::Field& field) {
+  const auto segments = field.boundary == sim::Boundary::walls ? sim::visible_wall_faces(field)
+                                                               : sim::pole_outline(field);
+  std::vector<perception::ModelLine> lines;
+  lines.reserve(segments.size());
+  for (const auto& s : segments) lines.push_back({s.a, s.b});
+  return lines;
+}
+
+std::shared_ptr<const perception::LikelihoodField> likelihood_map(
+    const sim::Field& field, const perception::LikelihoodFieldConfig& config) {
+  std::vector<perception::StaticSegment> segments;
+  for (const auto& s : sim::visible_wall_faces(field)) segments.push_back({s.a, s.b});
+  std::vector<perception::StaticCircle> circles;
+  for (const auto& p : field.all_poles()) circles.push_back({p.centre, p.radius});
+  return std::make_shared<const perception::LikelihoodField>(segments, circles, config);
+}
+
+}  // namespace csf::localization

@@ -1,0 +1,130 @@
+// MonteCarloLocalization: the particle filter of perception::MonteCarloLocalizer (paper III-A:
+// adopted so localization "will still be applicable, even if the number of poles will be cut in
+// half"), weighing laser beams in a likelihood field of the wall faces and all the rules' poles.
+//
+// Start: at the given pose (`start = pose`, the kick-off placement), or globally over the own
+// half (`own_half`: the kick-off rule puts every robot there, which also breaks the field's point
+// symmetry) or the whole field (`field`: the filter may then settle on the mirrored pose — a
+// laser cannot tell the goals apart; see docs/perception.md).
+#include <fmt/format.h>
+
+#include <memory>
+#include <optional>
+
+#include <csf/component.hpp>
+#include <csf/error.hpp>
+#include <csf/model/localization.hpp>
+#include <csf/model/sensors.hpp>
+#include <csf/perception/mcl.hpp>
+#include <csf/plugin.hpp>
+
+#include "field_maps.hpp"
+#include "parameter_table.hpp"
+
+namespace csf::localization {
+namespace {
+
+using perception::LikelihoodFieldConfig;
+using perception::MclConfig;
+
+const std::vector<RealParameter<MclConfig>> kMcl = {
+    {"alpha_trans_per_trans", "m/m", "odometry motion noise: translation per translation", 0, 10,
+     &MclConfig::alpha_trans_per_trans},
+    {"alpha_trans_per_rot", "m/rad", "odometry motion noise: translation per rotation", 0, 10,
+     &MclConfig::alpha_trans_per_rot},
+    {"alpha_rot_per_rot", "rad/rad", "odometry motion noise: rotation per rotation", 0, 10,
+     &MclConfig::alpha_rot_per_rot},
+    {"alpha_rot_per_trans", "rad/m", "odometry motion noise: rotation per translation", 0, 10,
+     &MclConfig::alpha_rot_per_trans},
+    {"resample_threshold", "", "resample below this effective share of the particles", 0, 1,
+     &MclConfig::resample_threshold},
+    {"alpha_slow", "", "Augmented MCL: long-term likelihood average rate", 0, 1,
+     &MclConfig::alpha_slow},
+    {"alpha_fast", "", "Augmented MCL: short-term likelihood average rate", 0, 1,
+     &MclConfig::alpha_fast},
+    {"injection_ratio", "", "random particles when w_fast < ratio · w_slow", 0, 10,
+     &MclConfig::injection_ratio},
+    {"max_random_share", "", "at most this share of random particles per update", 0, 1,
+     &MclConfig::max_random_share},
+};
+const std::vector<IntegerParameter<MclConfig>> kMclInts = {
+    {"particles", "particles while tracking", 10, 1e6, &MclConfig::particles},
+    {"global_particles", "particles for a global start", 10, 1e7, &MclConfig::global_particles},
+    {"beams", "laser beams per measurement update", 1, 10000, &MclConfig::beams},
+};
+const std::vector<RealParameter<LikelihoodFieldConfig>> kField = {
+    {"map_resolution", "m", "cell size of the likelihood field", 1e-3, 1,
+     &LikelihoodFieldConfig::resolution},
+    {"sigma_hit", "m", "σ of a beam end point around the nearest obstacle", 1e-3, 5,
+     &LikelihoodFieldConfig::sigma_hit},
+    {"z_hit", "", "weight of the Gaussian part of the beam model", 0, 1,
+     &LikelihoodFieldConfig::z_hit},
+    {"z_rand", "", "weight of the uniform part (robots, misses)", 0, 1,
+     &LikelihoodFieldConfig::z_rand},
+};
+
+class MonteCarloLocalization : public Component {
+ public:
+  static ComponentSpec describe() {
+    ComponentSpec spec("MonteCarloLocalization", ComponentKind::filter);
+    spec.summary(
+            "Own pose by Monte-Carlo localization in a likelihood field of the walls and poles; "
+            "global start, recovery after being displaced (paper III-A)")
+        .parameter(ParameterSpec::enumeration("field", "2001", {"2001", "2002"},
+                                              "2001: walls; 2002: poles"))
+        .parameter(ParameterSpec::enumeration(
+            "start", "pose", {"pose", "own_half", "field"},
+            "pose: around start_x/y/theta; own_half or field: global localization"))
+        .parameter(ParameterSpec::real("start_x", 0.0, "m", "start pose").range(-20, 20))
+        .parameter(ParameterSpec::real("start_y", 0.0, "m", "start pose").range(-20, 20))
+        .parameter(ParameterSpec::real("start_theta", 0.0, "rad", "start pose").range(-7, 7))
+        .parameter(ParameterSpec::real("start_sigma_xy", 0.05, "m", "spread around the start pose")
+                       .range(1e-4, 10))
+        .parameter(
+            ParameterSpec::real("start_sigma_theta", 0.05, "rad", "spread around the start pose")
+                .range(1e-4, 3.2))
+        .parameter(ParameterSpec::integer("seed", 1, "random numbers; one seed, one run")
+                       .range(0, 9.0e15));
+    declare(spec, MclConfig{}, kMcl, kMclInts);
+    declare(spec, LikelihoodFieldConfig{}, kField);
+    return spec.requires_<model::Odometry>()
+        .requires_<model::LaserScan>()
+        .provides<model::SelfLocalization>();
+  }
+
+  void configure(const Parameters& p) override {
+    MclConfig config;
+    read(p, config, kMcl, kMclInts);
+    LikelihoodFieldConfig map_config;
+    read(p, map_config, kField);
+    const sim::Field field = field_named(p.string("field"));
+    const auto area = field.playing_area();
+    config.region = {area.x_min, area.y_min, area.x_max, area.y_max};
+    const std::string& start = p.string("start");
+    if (start == "own_half") config.region.x_max = 0.0;  // own goal at −x
+    try {
+      mcl_.emplace(likelihood_map(field, map_config), config,
+                   static_cast<std::uint64_t>(p.integer("seed")));
+    } catch (const Error& e) {
+      throw Error(ErrorCode::parameter_range, fmt::format("MonteCarloLocalization: {}", e.what()));
+    }
+    if (start == "pose") {
+      mcl_->reset_at({p.real("start_x"), p.real("start_y"), p.real("start_theta")},
+                     p.real("start_sigma_xy"), p.real("start_sigma_theta"));
+    }
+  }
+
+  void tick(Context& ctx) override {
+    if (!ctx.updated<model::LaserScan>() || !ctx.updated<model::Odometry>()) return;
+    ctx.write<model::SelfLocalization>() =
+        mcl_->update(ctx.read<model::Odometry>(), ctx.read<model::LaserScan>());
+  }
+
+ private:
+  std::optional<perception::MonteCarloLocalizer> mcl_;
+};
+
+}  // namespace
+}  // namespace csf::localization
+
+CSF_COMPONENT(csf::localization::MonteCarloLocalization);
