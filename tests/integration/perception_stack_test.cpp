@@ -291,14 +291,6 @@ void print(const char* name, const StackResult& r) {
               100 * r.rejected_share, r.sightings, r.identity_wrong, r.identity_checks, r.failures);
 }
 
-double best_single(const StackResult& r) {
-  double best = INFINITY;
-  for (double e : r.own_ball_error) {
-    if (std::isfinite(e)) best = std::min(best, e);
-  }
-  return best;
-}
-
 // Measured (seed 7): 1.4 cm / 0.84° mean, 8 cm max; fused ball 0.10 m while someone sees it;
 // 0 of 321 sightings rejected; identity never wrong. The fused ball is NOT better than a robot's
 // own ball at the moments that robot sees it (0.17/0.05/0.13/0.03 m against 0.12/0.03/0.10/0.05):
