@@ -22,6 +22,7 @@ add_library(csf_perception STATIC
   src/pole_lines.cpp
   src/likelihood_field.cpp
   src/mcl.cpp
+  src/mcl_goals.cpp
 )
 add_library(csf::perception ALIAS csf_perception)
 target_include_directories(csf_perception PUBLIC

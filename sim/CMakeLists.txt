@@ -40,7 +40,7 @@ target_include_directories(csf_sim_link INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(csf_sim_link INTERFACE csf::kernel)
 
-# Sensor models (laser, ball sensor, odometry): see include/csf/sim/sensors.hpp.
+# Sensor models (laser, ball and goal sensors, odometry): see include/csf/sim/sensors.hpp.
 target_sources(csf_sim PRIVATE
   src/sensor_suite.cpp
   src/sensor_random.cpp
@@ -48,6 +48,7 @@ target_sources(csf_sim PRIVATE
   src/sensor_geometry.cpp
   src/sensor_laser.cpp
   src/sensor_ball.cpp
+  src/sensor_goals.cpp
   src/sensor_odometry.cpp
 )
 

@@ -95,6 +95,16 @@ void MclConfig::validate() const {
   c.require(max_random_share >= 0.0 && max_random_share <= 1.0, "max_random_share",
             max_random_share, "in [0, 1]");
   check_region(c, "region", region);
+  if (goals) {
+    const bool finite = goals->yellow.allFinite() && goals->blue.allFinite();
+    c.require(finite && goals->yellow != goals->blue, "goals.blue.x", goals->blue.x(),
+              fmt::format("finite, and the goals apart (mcl.goals.yellow = ({}, {}), "
+                          "mcl.goals.blue = ({}, {}))",
+                          goals->yellow.x(), goals->yellow.y(), goals->blue.x(), goals->blue.y()));
+  }
+  c.positive("goal_sigma", goal_sigma);
+  c.require(goal_outlier >= 0.0 && goal_outlier < 1.0, "goal_outlier", goal_outlier, "in [0, 1)");
+  c.positive("goal_flip_evidence", goal_flip_evidence);
   if (recovery_region) check_region(c, "recovery_region", *recovery_region);
   c.positive("cluster_cell", cluster_cell);
   c.positive("cluster_radius", cluster_radius);
@@ -142,6 +152,7 @@ void MonteCarloLocalizer::reset_global(const MclRegion& region) {
   w_slow_ = w_fast_ = 0.0;
   last_injected_ = 0;
   lost_ = false;
+  mirror_evidence_ = 0.0;
   estimate_.reset();
 }
 
@@ -159,6 +170,7 @@ void MonteCarloLocalizer::reset_at(const Pose2D& pose, double sigma_xy, double s
   w_slow_ = w_fast_ = 0.0;
   last_injected_ = 0;
   lost_ = false;
+  mirror_evidence_ = 0.0;
   estimate_.reset();
 }
 
@@ -182,6 +194,7 @@ void MonteCarloLocalizer::set_particles(std::vector<Particle> particles) {
   w_slow_ = w_fast_ = 0.0;
   last_injected_ = 0;
   lost_ = false;
+  mirror_evidence_ = 0.0;
   estimate_.reset();
 }
 

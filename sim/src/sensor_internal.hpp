@@ -1,5 +1,5 @@
 #pragma once
-// Internals of the sensor models (sensors.hpp): noise streams, configuration checks and the three
+// Internals of the sensor models (sensors.hpp): noise streams, configuration checks and the
 // models. Private to csf_sim; nothing here is installed.
 #include <array>
 #include <bit>
@@ -158,6 +158,18 @@ class BallModel {
  private:
   bool in_view(const World& world, int robot, const csf::model::Pose2D& pose,
                const csf::model::Pose2D& camera, const Eigen::Vector2d& target) const;
+  const SensorConfig& config_;
+};
+
+// ---- Goal sensor (sensor_goals.cpp) ---------------------------------------------------------
+
+class GoalModel {
+ public:
+  explicit GoalModel(const SensorConfig& config) : config_(config) {}
+  csf::model::GoalPercept percept(const World& world, int robot, const csf::model::Pose2D& mount,
+                                  Rng& rng, TimePoint now) const;
+
+ private:
   const SensorConfig& config_;
 };
 

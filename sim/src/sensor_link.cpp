@@ -13,6 +13,10 @@ model::BallPercept SuiteSensorSource::ball(TimePoint now) {
   return suite_->ball(robot_, now);
 }
 
+model::GoalPercept SuiteSensorSource::goals(TimePoint now) {
+  return suite_->goals(robot_, now);
+}
+
 model::Odometry SuiteSensorSource::odometry(TimePoint now) {
   return suite_->odometry(robot_, now);
 }

@@ -1,4 +1,4 @@
-// SensorSuite: configuration checks, per-robot noise streams and the three sensor models.
+// SensorSuite: configuration checks, per-robot noise streams and the sensor models.
 #include <utility>
 
 #include "csf/sim/sensors.hpp"
@@ -7,6 +7,7 @@
 namespace csf::sim {
 
 using sensor_detail::BallModel;
+using sensor_detail::GoalModel;
 using sensor_detail::LaserModel;
 using sensor_detail::OdometryModel;
 using sensor_detail::Streams;
@@ -18,9 +19,11 @@ struct SensorSuite::Impl {
         laser(w, config.laser),
         ball(config),
         odometry(config.odometry),
+        goals(config),
         laser_streams(seed, SensorKind::laser),
         ball_streams(seed, SensorKind::ball),
-        odometry_streams(seed, SensorKind::odometry) {
+        odometry_streams(seed, SensorKind::odometry),
+        goal_streams(seed, SensorKind::goals) {
     for (; checked < world.robot_count(); ++checked) {
       sensor_detail::validate_mount(config, world, checked);
     }
@@ -48,7 +51,8 @@ struct SensorSuite::Impl {
   LaserModel laser;
   BallModel ball;
   OdometryModel odometry;
-  Streams laser_streams, ball_streams, odometry_streams;
+  GoalModel goals;
+  Streams laser_streams, ball_streams, odometry_streams, goal_streams;
   int checked = 0;  // robots [0, checked) have valid mounts
 };
 
@@ -67,6 +71,12 @@ csf::model::BallPercept SensorSuite::ball(int robot, TimePoint now) {
   impl_->admit(robot, "ball");
   return impl_->ball.percept(impl_->world, robot, impl_->mount_of(robot),
                              impl_->ball_streams.at(robot), now);
+}
+
+csf::model::GoalPercept SensorSuite::goals(int robot, TimePoint now) {
+  impl_->admit(robot, "goals");
+  return impl_->goals.percept(impl_->world, robot, impl_->mount_of(robot),
+                              impl_->goal_streams.at(robot), now);
 }
 
 csf::model::Odometry SensorSuite::odometry(int robot, TimePoint now) {

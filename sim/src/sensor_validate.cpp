@@ -60,6 +60,9 @@ void validate_config(const SensorConfig& c, const World& world) {
   require_non_negative("ball.range_variance_per_m2", c.ball.range_variance_per_m2);
   require_probability("ball.miss_probability", c.ball.miss_probability);
 
+  require_non_negative("goals.heading_sigma", c.goals.heading_sigma);
+  require_probability("goals.miss_probability", c.goals.miss_probability);
+
   require_non_negative("odometry.translation_sigma", c.odometry.translation_sigma);
   require_non_negative("odometry.rotation_sigma", c.odometry.rotation_sigma);
   require(std::isfinite(c.odometry.heading_drift), "odometry.heading_drift",

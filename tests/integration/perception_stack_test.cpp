@@ -152,6 +152,7 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
         ComponentConfig{"SimLaser", {}},
         ComponentConfig{"SimBallSensor", {}},
         ComponentConfig{"SimOdometry", {}},
+        ComponentConfig{"SimGoalSensor", {}},
         ComponentConfig{
             variant.localization,
             {text("field", field), real("start_x", s.x), real("start_y", s.y),
@@ -190,17 +191,21 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
       world.place_ball(std::clamp(b.x, -3.5, 3.5), std::clamp(b.y, -2.0, 2.0), 1.5 * std::cos(a),
                        1.5 * std::sin(a));
     }
+    // The players sense the world as it is before this cycle's physics step: that is the
+    // pose their estimates are of.
+    std::vector<Pose2D> sensed(4);
+    for (int i = 0; i < 4; ++i) sensed[static_cast<std::size_t>(i)] = world.robot(i).pose;
+    const auto ball = world.ball();
     const auto cycle = host.step();
     for (const auto& f : cycle.failures()) {
       if (result.failures++ == 0) result.first_failure = f;
     }
     if (k < 10) continue;  // the first second: filters settle
-    const auto ball = world.ball();
     const Eigen::Vector2d true_ball(ball.x, ball.y);
     for (int i = 0; i < 4; ++i) {
       auto& player = host.player({0, static_cast<csf::model::PlayerId>(i + 1)});
       const auto& loc = player.blackboard().get<csf::model::SelfLocalization>();
-      const auto truth = world.robot(i).pose;
+      const auto truth = sensed[static_cast<std::size_t>(i)];
       const double dp = (loc.pose.position() - truth.position()).norm();
       const double dh = std::abs(normalize_angle(loc.pose.theta - truth.theta));
       for (Errors* e :
@@ -291,9 +296,11 @@ void print(const char* name, const StackResult& r) {
               100 * r.rejected_share, r.sightings, r.identity_wrong, r.identity_checks, r.failures);
 }
 
-// Measured (seed 7): 1.4 cm / 0.84° mean, 8 cm max; fused ball 0.10 m while someone sees it;
+// Errors are taken against the world as the players sensed it, before the cycle's physics
+// step (comparing with the world after the step adds up to 8 cm of motion per cycle).
+// Measured (seed 7): 0.4 mm / 0.01° mean, 7 mm max; fused ball 0.085 m while someone sees it;
 // 0 of 321 sightings rejected; identity never wrong. The fused ball is NOT better than a robot's
-// own ball at the moments that robot sees it (0.17/0.05/0.13/0.03 m against 0.12/0.03/0.10/0.05):
+// own ball at the moments that robot sees it (0.14/0.04/0.10/0.03 m against 0.10/0.03/0.07/0.05):
 // the global model is a cycle older (the paper: "usually 100 - 200 ms old ... information about
 // objects observed directly by the robot's sensors is more recent and more accurate"), which is
 // why LocalWorldModel prefers its own ball. The synchronous comparison of the issue (fused below
@@ -306,7 +313,7 @@ TEST(PerceptionStack, WalledFieldLineLocalizationAMinuteOfPlay) {
   // The paper's figures for the walled field: about 2 cm and 1°.
   EXPECT_LE(r.all_localization.mean_position(), 0.02);
   EXPECT_LE(r.all_localization.mean_heading_deg(), 1.0);
-  EXPECT_LE(r.all_localization.position_max, 0.15);
+  EXPECT_LE(r.all_localization.position_max, 0.05);
   // The fused ball, sent to everyone, while someone sees the ball.
   EXPECT_LT(r.fused_ball_error, 0.15);
   // Normal play: few rejections (paper: 0.8 %; the simulated sensors' false balls are off here).
@@ -317,25 +324,27 @@ TEST(PerceptionStack, WalledFieldLineLocalizationAMinuteOfPlay) {
   EXPECT_LE(r.identity_wrong, r.identity_checks / 100);
 }
 
-// Measured (seed 7): 3.6 cm / 1.6° mean (two robots near 6.6 cm / 3°: along a side line only one
-// candidate line is matched for long stretches), fused ball 0.14 m, 38 of 1561 identities wrong.
+// Measured (seed 7): 1.3 mm / 0.03° mean, 8 mm max; fused ball 0.11 m; 38 of 1561 identities
+// wrong (the 2002 field's goals and hall barrier give more false player clusters).
 TEST(PerceptionStack, PoleFieldLineLocalizationAMinuteOfPlay) {
   const auto r =
       run_stack({"2002 lines", csf::sim::Field::rules_2002(), "LineLocalization"}, 60, 7);
   print("2002 lines", r);
   EXPECT_EQ(r.failures, 0) << r.first_failure;
-  EXPECT_LE(r.all_localization.mean_position(), 0.05);
-  EXPECT_LE(r.all_localization.mean_heading_deg(), 2.0);
-  EXPECT_LT(r.fused_ball_error, 0.25);
+  EXPECT_LE(r.all_localization.mean_position(), 0.02);
+  EXPECT_LE(r.all_localization.mean_heading_deg(), 1.0);
+  EXPECT_LE(r.all_localization.position_max, 0.05);
+  EXPECT_LT(r.fused_ball_error, 0.2);
   EXPECT_LE(r.identity_wrong, r.identity_checks / 20);
 }
 
 // Reported, not yet good: in this crowded closed loop (robots steer by their own estimate and
-// bump into each other) MCL loses robots — measured 1.1 m / 37° mean, one robot on the mirrored
-// pose. The library tests (tests/perception/mcl_test.cpp) show global localization, recovery and
-// the half-poles case working with up to 3 robots in view; making MCL hold in a full match is
-// open work (see the issue note). Asserted: it runs without a failure and at least one robot
-// stays localized within 10 cm, so a regression to "never works" is caught.
+// bump into each other) MCL loses robots — measured 0.50 m / 9.7° mean with the goal sightings
+// (1.1 m / 37° without them, one robot on the mirrored pose); one robot tracks at 7 cm. The
+// library tests (tests/perception/mcl_test.cpp) show global localization, recovery to the true
+// pose and the half-poles case working with up to 3 robots in view; making MCL hold in a full
+// match is open work (see the issue note). Asserted: it runs without a failure and at least one
+// robot stays localized within 10 cm, so a regression to "never works" is caught.
 TEST(PerceptionStack, WalledFieldMonteCarloLocalizationAMinuteOfPlay) {
   const auto r =
       run_stack({"2001 MCL", csf::sim::Field::rules_2001(), "MonteCarloLocalization"}, 60, 7);

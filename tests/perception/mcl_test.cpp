@@ -1,6 +1,7 @@
 // Monte-Carlo localization (paper III-A) and its likelihood field, against the simulator's laser
 // and odometry at 10 Hz: global localization from an unknown start, recovery after the robot is
-// displaced, the 2002 field with every other pole removed, other robots in view.
+// displaced, the 2002 field with every other pole removed, other robots in view; the camera's
+// goal sightings, which tell the true pose from its point mirror.
 #include "csf/perception/mcl.hpp"
 
 #include <gmock/gmock.h>
@@ -9,12 +10,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <csf/error.hpp>
@@ -27,11 +30,14 @@
 
 namespace {
 
+using csf::model::GoalPercept;
+using csf::model::GoalSighting;
 using csf::model::normalize_angle;
 using csf::model::Pose2D;
 using csf::perception::LikelihoodField;
 using csf::perception::LikelihoodFieldConfig;
 using csf::perception::MclConfig;
+using csf::perception::MclGoals;
 using csf::perception::MclRegion;
 using csf::perception::MonteCarloLocalizer;
 using csf::perception::Particle;
@@ -74,6 +80,35 @@ double position_error(const Pose2D& a, const Pose2D& b) {
 double heading_error(const Pose2D& a, const Pose2D& b) {
   return std::abs(normalize_angle(a.theta - b.theta));
 }
+// The goal centres of `field` for the filter's config.
+MclGoals goals_of(const csf::sim::Field& field) {
+  MclGoals g;
+  for (const auto end : {csf::sim::End::own, csf::sim::End::opponent}) {
+    const auto goal = field.goal(end);
+    (goal.colour == csf::sim::GoalColour::yellow ? g.yellow : g.blue) = goal.centre;
+  }
+  return g;
+}
+
+// What a camera with a field of view of ±45° around the heading reports from `pose`: each goal
+// whose centre is in view, its bearing with N(0, sigma²) noise (occlusion by posts and robots is
+// not modelled).
+constexpr double kCameraHalfFov = 45 * kDeg;
+constexpr double kCameraSigma = 0.02;  // rad
+GoalPercept camera(const Pose2D& pose, const MclGoals& goals,
+                   csf::perception::testing::Noise& noise) {
+  GoalPercept out;
+  for (const auto& [colour, centre] : {std::pair{csf::model::GoalColour::yellow, goals.yellow},
+                                       std::pair{csf::model::GoalColour::blue, goals.blue}}) {
+    const Eigen::Vector2d d = centre - pose.position();
+    const double bearing = normalize_angle(std::atan2(d.y(), d.x()) - pose.theta);
+    if (std::abs(bearing) > kCameraHalfFov) continue;
+    out.goals.push_back({colour, normalize_angle(bearing + kCameraSigma * noise.gaussian()),
+                         kCameraSigma * kCameraSigma});
+  }
+  return out;
+}
+
 bool close(const Pose2D& estimate, const Pose2D& truth, double metres = 0.10,
            double radians = 5 * kDeg) {
   return position_error(estimate, truth) < metres && heading_error(estimate, truth) < radians;
@@ -82,7 +117,8 @@ bool close(const Pose2D& estimate, const Pose2D& truth, double metres = 0.10,
 // ---------------------------------------------------------------------------------------------
 // A simulated run (not movable: the sensor suite holds a reference to the world): robot 0 drives a
 // closed path by waypoints (a pure-pursuit controller on the true pose, as a scripted robot would),
-// the filter sees its odometry and laser every 100 ms.
+// the filter sees its odometry and laser every 100 ms, and with `config.goals` set also the
+// camera's goal sightings from the true pose (camera() above).
 
 struct Sample {
   double t = 0.0;
@@ -99,7 +135,8 @@ class SimRun {
       : world_(world_config(field, start, others)),
         suite_(world_, {}, seed + 1000),
         mcl_(map_of(field), config, seed),
-        path_(std::move(path)) {}
+        path_(std::move(path)),
+        camera_noise_(seed + 2000) {}
 
   // Advances `seconds` of 100 ms cycles, recording every estimate.
   void drive(double seconds) {
@@ -112,7 +149,15 @@ class SimRun {
       odometry.pose = rebase_ * odometry.pose;
       odometry.pose.theta = normalize_angle(odometry.pose.theta);
       const auto scan = suite_.laser(0, now);
-      samples_.push_back({world_.time(), world_.robot(0).pose, mcl_.update(odometry, scan)});
+      const Pose2D truth = world_.robot(0).pose;
+      if (const auto& goals = mcl_.config().goals) {
+        auto percept = camera(truth, *goals, camera_noise_);
+        percept.stamp = now;
+        sightings_ += static_cast<long>(percept.goals.size());
+        samples_.push_back({world_.time(), truth, mcl_.update(odometry, scan, percept)});
+      } else {
+        samples_.push_back({world_.time(), truth, mcl_.update(odometry, scan)});
+      }
       injected_ += mcl_.last_injected();
     }
   }
@@ -173,6 +218,8 @@ class SimRun {
   const MonteCarloLocalizer& mcl() const { return mcl_; }
   // Random particles injected so far.
   long injected() const { return injected_; }
+  // Goal sightings fed so far.
+  long sightings() const { return sightings_; }
   double time() const { return world_.time(); }
 
  private:
@@ -220,9 +267,11 @@ class SimRun {
   MonteCarloLocalizer mcl_;
   std::vector<Eigen::Vector2d> path_;
   std::size_t next_ = 0;
+  csf::perception::testing::Noise camera_noise_;
   Pose2D rebase_;
   std::vector<Sample> samples_;
   long injected_ = 0;
+  long sightings_ = 0;
 };
 
 // A loop through the own half, and one through the opponent half.
@@ -287,58 +336,141 @@ TEST(Mcl, GlobalLocalizationWithThreeOtherRobotsInView) {
   expect_global_localization(csf::sim::Field::rules_2002(), "2002, 3 robots", others);
 }
 
-// From a uniform start over the whole field, the filter may settle on the true pose or on its
-// point mirror (−x, −y, θ + π), which sees the same scan (see mcl.hpp): either is accepted, and
-// which one it was is printed.
+// From a uniform start over the whole field the laser alone may settle on the true pose or on
+// its point mirror (−x, −y, θ + π), which sees the same scan (see mcl.hpp). With the camera's goal
+// sightings it must be the true pose.
 void expect_whole_field_localization(const csf::sim::Field& field, const char* what,
                                      std::uint64_t seed) {
   MclConfig config;
   config.region = region_of(field.playing_area());
+  config.goals = goals_of(field);
   SimRun run(field, {2.0, 1.0, -2.5}, kOpponentLoop, config, seed);
   run.drive(30.0);
   const auto truth = run.settled_since(0.0), mirrored = run.settled_since(0.0, true);
-  ASSERT_TRUE(truth || mirrored) << what;
   report(truth ? what : (std::string(what) + " (MIRROR)").c_str(), run, truth ? truth : mirrored,
          0.0, !truth);
-  EXPECT_LT(truth ? *truth : *mirrored, 15.0);
-  EXPECT_TRUE(run.samples().back().estimate.localized);
+  ASSERT_TRUE(truth.has_value()) << what;
+  EXPECT_FALSE(mirrored.has_value()) << what;
+  EXPECT_LT(*truth, 15.0) << what;
+  EXPECT_GT(run.sightings(), 0) << what;
+  EXPECT_TRUE(run.samples().back().estimate.localized) << what;
 }
 
-TEST(Mcl, WholeFieldStartSettlesOnTheTruePoseOrItsMirror) {
-  expect_whole_field_localization(csf::sim::Field::rules_2001(), "2001, whole field", 5);
-  expect_whole_field_localization(csf::sim::Field::rules_2002(), "2002, whole field", 5);
-  auto half = csf::sim::Field::rules_2002();
-  half.remove_every_other_pole();
-  expect_whole_field_localization(half, "2002 half the poles, whole field", 5);
+TEST(Mcl, WholeFieldStartWithGoalSightingsSettlesOnTheTruePose) {
+  // Without goals seeds 2 and 3 settle on the mirror on all three fields (DISABLED_MirrorSweep).
+  for (const std::uint64_t seed : {2u, 3u, 5u}) {
+    expect_whole_field_localization(csf::sim::Field::rules_2001(), "2001, whole field", seed);
+    expect_whole_field_localization(csf::sim::Field::rules_2002(), "2002, whole field", seed);
+    auto half = csf::sim::Field::rules_2002();
+    half.remove_every_other_pole();
+    expect_whole_field_localization(half, "2002 half the poles, whole field", seed);
+  }
 }
 
 // Kidnapping: localized in the own half, the robot is carried into the opponent half and drives
-// on; the filter is not told. Random particles over the whole field find the new pose (or its
-// mirror, which fits the scans as well).
-void expect_recovery(const csf::sim::Field& field, const char* what, std::uint64_t seed) {
-  SimRun run(field, {-2.5, -1.5, 0.4}, kOwnLoop, own_half_start(field), seed);
+// on; the filter is not told. Random particles over the whole field find the new pose — without
+// the camera possibly its mirror, which fits the scans as well; with it, the true pose.
+struct Recovery {
+  std::optional<double> truth, mirrored;  // settled since the kidnapping (s)
+};
+Recovery run_recovery(const csf::sim::Field& field, const char* what, std::uint64_t seed,
+                      bool goals) {
+  auto config = own_half_start(field);
+  if (goals) config.goals = goals_of(field);
+  SimRun run(field, {-2.5, -1.5, 0.4}, kOwnLoop, config, seed);
   run.drive(15.0);
-  ASSERT_TRUE(run.settled_since(0.0).has_value()) << what;
-  ASSERT_TRUE(close(run.samples().back().estimate.pose, run.samples().back().truth)) << what;
+  EXPECT_TRUE(run.settled_since(0.0).has_value()) << what;
+  EXPECT_TRUE(close(run.samples().back().estimate.pose, run.samples().back().truth)) << what;
   const double kidnapped_at = run.time();
   const long injected_before = run.injected();
   run.kidnap({2.0, 0.5, 2.0});
   run.drive(45.0);  // drives the own-half loop from there: back through the centre
   const auto truth = run.settled_since(kidnapped_at),
              mirrored = run.settled_since(kidnapped_at, true);
-  ASSERT_TRUE(truth || mirrored) << what;
   report(truth ? what : (std::string(what) + " (MIRROR)").c_str(), run, truth ? truth : mirrored,
          kidnapped_at, !truth);
-  EXPECT_LT((truth ? *truth : *mirrored) - kidnapped_at, 20.0) << what;
-  EXPECT_TRUE(run.samples().back().estimate.localized);
+  EXPECT_TRUE(truth || mirrored) << what;
+  if (truth || mirrored) {
+    EXPECT_LT((truth ? *truth : *mirrored) - kidnapped_at, 20.0) << what;
+  }
+  EXPECT_TRUE(run.samples().back().estimate.localized) << what;
   // It noticed: random particles were injected after the kidnapping (none while tracking).
   EXPECT_EQ(injected_before, 0) << what;
   EXPECT_GT(run.injected(), 0) << what;
+  const auto since = [&](std::optional<double> t) {
+    return t ? std::optional<double>(*t - kidnapped_at) : std::nullopt;
+  };
+  return {since(truth), since(mirrored)};
 }
 
-TEST(Mcl, RecoversAfterTheRobotIsDisplaced) {
-  expect_recovery(csf::sim::Field::rules_2001(), "2001 kidnapped", 3);
-  expect_recovery(csf::sim::Field::rules_2002(), "2002 kidnapped", 3);
+TEST(Mcl, RecoversTheTruePoseAfterTheRobotIsDisplacedWithGoalSightings) {
+  // Without goals seeds 3 and 5 pick the mirror on the 2001 field, 3 and 7 on the 2002 one.
+  for (const std::uint64_t seed : {3u, 5u, 7u}) {
+    EXPECT_TRUE(run_recovery(csf::sim::Field::rules_2001(), "2001 kidnapped, goals", seed, true)
+                    .truth.has_value());
+    EXPECT_TRUE(run_recovery(csf::sim::Field::rules_2002(), "2002 kidnapped, goals", seed, true)
+                    .truth.has_value());
+  }
+}
+
+// Without the camera the laser cannot tell the ends apart: with seed 3 (the same run as above,
+// minus the goal sightings) the filter recovers onto the mirror, on both fields. This documents
+// that the mirror happens; should a change to the filter make this seed pick the true pose, pick
+// a seed that shows the mirror rather than drop the test.
+TEST(Mcl, WithoutGoalSightingsRecoveryAfterDisplacementCanSettleOnTheMirror) {
+  const auto a = run_recovery(csf::sim::Field::rules_2001(), "2001 kidnapped", 3, false);
+  EXPECT_TRUE(a.mirrored.has_value());
+  EXPECT_FALSE(a.truth.has_value());
+  const auto b = run_recovery(csf::sim::Field::rules_2002(), "2002 kidnapped", 3, false);
+  EXPECT_TRUE(b.mirrored.has_value());
+  EXPECT_FALSE(b.truth.has_value());
+}
+
+// How often the mirror wins, with and without the camera, over seeds 1–10 (run by hand with
+// --gtest_also_run_disabled_tests; the numbers are in docs/perception_mcl.md).
+TEST(Mcl, DISABLED_MirrorSweep) {
+  auto half = csf::sim::Field::rules_2002();
+  half.remove_every_other_pole();
+  const std::vector<std::pair<const char*, csf::sim::Field>> fields{
+      {"2001", csf::sim::Field::rules_2001()},
+      {"2002", csf::sim::Field::rules_2002()},
+      {"2002 half", half}};
+  for (const bool goals : {false, true}) {
+    for (const auto& [name, field] : fields) {
+      int truth = 0, mirror_count = 0, worst_settle_tenths = 0;
+      long flips = 0;
+      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        MclConfig config;
+        config.region = region_of(field.playing_area());
+        if (goals) config.goals = goals_of(field);
+        SimRun run(field, {2.0, 1.0, -2.5}, kOpponentLoop, config, seed);
+        run.drive(30.0);
+        const auto t = run.settled_since(0.0);
+        truth += t.has_value();
+        mirror_count += run.settled_since(0.0, true).has_value();
+        if (t) worst_settle_tenths = std::max(worst_settle_tenths, static_cast<int>(*t * 10));
+        flips += run.mcl().mirror_flips();
+        std::printf("    seed %d: %s after %.1f s\n", static_cast<int>(seed),
+                    t                              ? "truth"
+                    : run.settled_since(0.0, true) ? "MIRROR"
+                                                   : "neither",
+                    t ? *t : run.settled_since(0.0, true).value_or(-1.0));
+      }
+      std::printf(
+          "  whole field %s, goals %d: truth %d, mirror %d of 10, slowest %.1f s, %ld flips\n",
+          name, goals, truth, mirror_count, worst_settle_tenths / 10.0, flips);
+    }
+    for (const auto& [name, field] : fields) {
+      int truth = 0, mirror_count = 0;
+      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        const auto r = run_recovery(field, name, seed, goals);
+        truth += r.truth.has_value();
+        mirror_count += r.mirrored.has_value();
+      }
+      std::printf("  kidnapped %s, goals %d: truth %d, mirror %d of 10\n", name, goals, truth,
+                  mirror_count);
+    }
+  }
 }
 
 // Same seed, same estimates, bit for bit; another seed, other particles.
@@ -504,6 +636,17 @@ TEST(Mcl, BadConfigsThrowNamingTheKey) {
               HasSubstr("mcl.localized_weight = 0"));
   EXPECT_THAT(message(with([](MclConfig& c) { c.localized_sigma_xy = 0; })),
               HasSubstr("mcl.localized_sigma_xy = 0"));
+  EXPECT_THAT(message(with([](MclConfig& c) { c.goal_sigma = 0; })),
+              HasSubstr("mcl.goal_sigma = 0"));
+  EXPECT_THAT(message(with([](MclConfig& c) { c.goal_outlier = 1; })),
+              HasSubstr("mcl.goal_outlier = 1 must be in [0, 1)"));
+  EXPECT_THAT(message(with([](MclConfig& c) {
+                c.goals = MclGoals{{1, 0}, {1, 0}};
+              })),
+              HasSubstr("mcl.goals.blue.x = 1 must be finite, and the goals apart"));
+  EXPECT_THAT(message(with([](MclConfig& c) { c.goal_flip_evidence = -1; })),
+              HasSubstr("mcl.goal_flip_evidence = -1"));
+  EXPECT_EQ(message(with([](MclConfig& c) { c.goals = MclGoals{}; })), "no error");
   EXPECT_EQ(message(MclConfig{}), "no error");
   EXPECT_THROW(MonteCarloLocalizer(nullptr, {}, 1), csf::Error);
   MonteCarloLocalizer mcl(map, {}, 1);
@@ -578,6 +721,173 @@ TEST(Mcl, EstimateIsTheHeaviestClusterNotTheMeanOfTheCloud) {
   EXPECT_TRUE(e.localized);  // 1800 of 2100: 0.86, one pose
   // Effective sample size (Σw)² / Σw² over the count.
   EXPECT_NEAR(e.quality, 2100.0 * 2100.0 / (300.0 + 200.0 * 81.0) / 500.0, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The goal update on its own.
+
+// The sighting likelihood is (1 − outlier)·N(wrap(β − β̂); 0, σ_β² + goal_sigma²) + outlier/2π:
+// two particles, hand-computed ratio.
+TEST(Mcl, GoalSightingWeighsByTheWrappedBearingMixture) {
+  MclConfig config;
+  config.goals = MclGoals{};  // yellow (−4.5, 0), blue (4.5, 0)
+  MonteCarloLocalizer mcl(small_map(), config, 1);
+  // All at the centre spot: facing blue (β̂ = 0), turned by 0.3 rad (β̂ = −0.3), facing yellow
+  // (β̂ = π); the sighting: blue at β = 0.1, σ_β² = 0.01.
+  mcl.set_particles({{{0.0, 0.0, 0.0}, 1.0}, {{0.0, 0.0, 0.3}, 1.0}, {{0.0, 0.0, kPi}, 1.0}});
+  GoalPercept percept;
+  percept.goals.push_back({csf::model::GoalColour::blue, 0.1, 0.01});
+  mcl.correct_goals(percept);
+  const double var = 0.01 + 0.1 * 0.1;
+  const auto p = [&](double d) {
+    return 0.95 * std::exp(-0.5 * d * d / var) / std::sqrt(2 * kPi * var) + 0.05 / (2 * kPi);
+  };
+  const double p0 = p(0.1), p1 = p(0.4), p2 = p(normalize_angle(0.1 + kPi));
+  const double sum = p0 + p1 + p2;
+  ASSERT_EQ(mcl.particles().size(), 3u);  // not the tracking count: never resampled
+  EXPECT_NEAR(mcl.particles()[0].weight, p0 / sum, 1e-12);
+  EXPECT_NEAR(mcl.particles()[1].weight, p1 / sum, 1e-12);
+  EXPECT_NEAR(mcl.particles()[2].weight, p2 / sum, 1e-12);
+  // The bearing wraps: yellow behind at β = −π + 0.05 is 0.1 from β̂ = π − 0.05 (heading 0.05)
+  // and 0.05 from β̂ = π (heading 0); σ_β² = 0, so σ² = goal_sigma².
+  mcl.set_particles({{{0.0, 0.0, 0.05}, 1.0}, {{0.0, 0.0, 0.0}, 1.0}});
+  percept.goals = {{csf::model::GoalColour::yellow, -kPi + 0.05, 0.0}};
+  mcl.correct_goals(percept);
+  const double q = [&] {
+    const double v = 0.01;
+    const auto f = [&](double d) {
+      return 0.95 * std::exp(-0.5 * d * d / v) / std::sqrt(2 * kPi * v) + 0.05 / (2 * kPi);
+    };
+    return f(0.1) / (f(0.1) + f(0.05));
+  }();
+  EXPECT_NEAR(mcl.particles()[0].weight, q, 1e-12);
+  // Without goals in the config, or without sightings, nothing changes.
+  MonteCarloLocalizer plain(small_map(), {}, 1);
+  plain.set_particles({{{0.0, 0.0, 0.0}, 1.0}, {{0.0, 0.0, kPi}, 3.0}});
+  plain.correct_goals(percept);
+  EXPECT_DOUBLE_EQ(plain.particles()[0].weight, 0.25);
+  mcl.set_particles({{{0.0, 0.0, 0.0}, 1.0}, {{0.0, 0.0, kPi}, 3.0}});
+  mcl.correct_goals(GoalPercept{});
+  EXPECT_DOUBLE_EQ(mcl.particles()[0].weight, 0.25);
+  // A sighting that is not a number is skipped.
+  mcl.correct_goals({{}, {{csf::model::GoalColour::blue, std::nan(""), 0.0}}});
+  EXPECT_DOUBLE_EQ(mcl.particles()[0].weight, 0.25);
+}
+
+// A cloud split 50/50 between the true pose and its mirror: the laser cannot choose, a few goal
+// sightings from the true pose do.
+TEST(Mcl, GoalSightingsCollapseACloudSplitBetweenThePoseAndItsMirror) {
+  MclConfig config;
+  config.goals = MclGoals{};
+  MonteCarloLocalizer mcl(small_map(), config, 3);
+  const Pose2D truth{2.0, 1.0, 0.2};  // the blue goal (4.5, 0) at −0.58 rad: in view
+  csf::perception::testing::Noise noise(17);
+  std::vector<Particle> cloud;
+  for (const Pose2D& centre : {truth, mirror(truth)}) {
+    for (int i = 0; i < 250; ++i) {
+      cloud.push_back({{centre.x + 0.03 * noise.gaussian(), centre.y + 0.03 * noise.gaussian(),
+                        normalize_angle(centre.theta + 0.02 * noise.gaussian())},
+                       1.0});
+    }
+  }
+  mcl.set_particles(cloud);
+  EXPECT_FALSE(mcl.estimate().localized);  // 0.5 each
+  const auto share_near_truth = [&] {
+    double w = 0.0;
+    for (const auto& p : mcl.particles()) w += close(p.pose, truth, 0.3, 0.3) ? p.weight : 0.0;
+    return w;
+  };
+  std::vector<double> shares;
+  for (int i = 0; i < 3; ++i) {
+    const auto percept = camera(truth, *config.goals, noise);
+    ASSERT_EQ(percept.goals.size(), 1u);
+    mcl.correct_goals(percept);
+    shares.push_back(share_near_truth());
+    std::printf("  after sighting %d: %.6f of the weight at the true pose, %zu particles\n", i + 1,
+                shares.back(), mcl.particles().size());
+  }
+  EXPECT_GT(shares[0], 0.99);  // one sighting already: the mirror loses a factor of hundreds
+  EXPECT_GT(shares[2], 0.999999);
+  EXPECT_EQ(mcl.resamplings(), 1);   // the effective sample size halved at the first sighting
+  EXPECT_EQ(mcl.mirror_flips(), 0);  // half the cloud as is, half mirrored: no evidence either way
+  const auto e = mcl.estimate();
+  EXPECT_TRUE(close(e.pose, truth, 0.02, 0.01));
+  EXPECT_TRUE(e.localized);
+  // After the resampling no particle is left at the mirror.
+  for (const auto& p : mcl.particles()) EXPECT_TRUE(close(p.pose, truth, 0.3, 0.3));
+}
+
+// A cloud that has converged on the mirror (no particle near the true pose, so reweighting
+// cannot help) is mirrored as a whole after two sightings from the true pose.
+TEST(Mcl, GoalSightingsMirrorACloudThatConvergedOnTheMirror) {
+  MclConfig config;
+  config.goals = MclGoals{};
+  MonteCarloLocalizer mcl(small_map(), config, 6);
+  const Pose2D truth{2.0, 1.0, 0.2};
+  mcl.reset_at(mirror(truth), 0.03, 0.02);
+  csf::perception::testing::Noise noise(8);
+  mcl.correct_goals(camera(truth, *config.goals, noise));
+  EXPECT_EQ(mcl.mirror_flips(), 0);
+  EXPECT_TRUE(close(mcl.estimate().pose, mirror(truth), 0.02, 0.01));
+  mcl.correct_goals(camera(truth, *config.goals, noise));
+  EXPECT_EQ(mcl.mirror_flips(), 1);
+  EXPECT_EQ(mcl.mirror_evidence(), 0.0);
+  const auto e = mcl.estimate();
+  EXPECT_TRUE(close(e.pose, truth, 0.02, 0.01));
+  EXPECT_TRUE(e.localized);
+  for (const auto& p : mcl.particles()) EXPECT_TRUE(close(p.pose, truth, 0.3, 0.3));
+  // Further sightings from the true pose keep it there.
+  for (int i = 0; i < 5; ++i) mcl.correct_goals(camera(truth, *config.goals, noise));
+  EXPECT_EQ(mcl.mirror_flips(), 1);
+  EXPECT_TRUE(close(mcl.estimate().pose, truth, 0.02, 0.01));
+}
+
+// One wrong blob (the other colour where the blue goal is, or a bearing nothing explains) does not
+// destroy a converged cloud: the uniform term bounds its effect on every particle alike.
+TEST(Mcl, AWrongColourSightingDoesNotDestroyAConvergedCloud) {
+  MclConfig config;
+  config.goals = MclGoals{};
+  MonteCarloLocalizer mcl(small_map(), config, 4);
+  const Pose2D truth{2.0, 1.0, 0.2};
+  mcl.reset_at(truth, 0.03, 0.02);
+  const auto before = mcl.particles();
+  GoalPercept wrong;
+  const Eigen::Vector2d d = config.goals->blue - truth.position();
+  wrong.goals.push_back({csf::model::GoalColour::yellow,
+                         normalize_angle(std::atan2(d.y(), d.x()) - truth.theta),
+                         kCameraSigma * kCameraSigma});
+  mcl.correct_goals(wrong);
+  EXPECT_EQ(mcl.resamplings(), 0);
+  // It is evidence for the mirror (from there the yellow goal is where blue is seen from here),
+  // but one sighting's worth, log(peak / floor) ≈ 6.2, below the flip threshold.
+  EXPECT_GT(mcl.mirror_evidence(), 5.0);
+  EXPECT_LT(mcl.mirror_evidence(), config.goal_flip_evidence);
+  EXPECT_EQ(mcl.mirror_flips(), 0);
+  EXPECT_GT(mcl.effective_sample_size(), 0.99 * static_cast<double>(before.size()));
+  auto e = mcl.estimate();
+  EXPECT_TRUE(close(e.pose, truth, 0.02, 0.01));
+  EXPECT_TRUE(e.localized);
+  // The same with the goal_outlier term switched off: the evidence for the mirror is no longer
+  // bounded (about e^330 for this blob), and one wrong blob mirrors the whole cloud.
+  config.goal_outlier = 0.0;
+  MonteCarloLocalizer strict(small_map(), config, 4);
+  strict.reset_at(truth, 0.03, 0.02);
+  strict.correct_goals(wrong);
+  std::printf(
+      "  wrong colour: effective sample size %.1f of %zu, mirror evidence %.2f; without "
+      "the outlier term %lld flip(s)\n",
+      mcl.effective_sample_size(), before.size(), mcl.mirror_evidence(),
+      static_cast<long long>(strict.mirror_flips()));
+  EXPECT_EQ(strict.mirror_flips(), 1);
+  EXPECT_TRUE(close(strict.estimate().pose, mirror(truth), 0.02, 0.01));
+  // Afterwards a right sighting is used as usual.
+  csf::perception::testing::Noise noise(5);
+  mcl.correct_goals(camera(truth, *config.goals, noise));
+  EXPECT_LT(mcl.mirror_evidence(), 1.0);  // the right sighting took the evidence back
+  EXPECT_EQ(mcl.mirror_flips(), 0);
+  e = mcl.estimate();
+  EXPECT_TRUE(close(e.pose, truth, 0.02, 0.01));
+  EXPECT_TRUE(e.localized);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-# csf_sim_sensors: the sensor components of a simulated robot (laser, ball sensor, odometry).
+# csf_sim_sensors: the sensor components of a simulated robot (laser, ball and goal sensors,
+# odometry).
 # They read the simulator through csf::sim_link (an interface, csf/sim/sensor_link.hpp) and do
 # not link the simulator itself; a hardware plugin providing the same representations replaces
 # this one on a real robot.
@@ -8,6 +9,7 @@ csf_add_plugin(NAME csf_sim_sensors
     src/robot_link.cpp
     src/sim_laser.cpp
     src/sim_ball_sensor.cpp
+    src/sim_goal_sensor.cpp
     src/sim_odometry.cpp
   LINK csf::sim_link)
 

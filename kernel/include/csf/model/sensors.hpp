@@ -31,6 +31,20 @@ struct BallPercept {
   double heading_variance = 0.0;  // rad²
 };
 
+/// The goals as the camera sees them (colour-labelled blobs of the goal's inside, like the
+/// ball): the bearing of the goal's centre in the robot frame. Which goal is which comes from its
+/// colour — what a laser cannot tell (the field is point-symmetric for it).
+enum class GoalColour : std::uint8_t { yellow, blue };
+struct GoalSighting {
+  GoalColour colour = GoalColour::yellow;
+  double bearing = 0.0;           // rad, robot frame, to the centre of the goal line
+  double bearing_variance = 0.0;  // rad²
+};
+struct GoalPercept {
+  TimePoint stamp{};
+  std::vector<GoalSighting> goals;  // the goals in view (0, 1 or 2)
+};
+
 /// Objects extracted from a scan, in the robot frame (centres of gravity of point clusters).
 struct PlayerPercept {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, robot frame
@@ -53,5 +67,6 @@ struct Odometry {
 
 CSF_REPRESENTATION(csf::model::LaserScan, "csf.model.LaserScan");
 CSF_REPRESENTATION(csf::model::BallPercept, "csf.model.BallPercept");
+CSF_REPRESENTATION(csf::model::GoalPercept, "csf.model.GoalPercept");
 CSF_REPRESENTATION(csf::model::PlayerPercepts, "csf.model.PlayerPercepts");
 CSF_REPRESENTATION(csf::model::Odometry, "csf.model.Odometry");

@@ -43,13 +43,35 @@
 // Symmetry. The field is point-symmetric for a laser: the goals have the same shape (only their
 // colour differs, which the laser cannot see), and so have the walls and the poles. A pose and
 // its point mirror (−x, −y, θ + π) see identical scans. From a uniform start over the whole
-// field the filter can therefore settle on the mirror; callers must break the symmetry — start in
-// a region that contains only one of the two (the own half at kick-off), or resolve it with the
-// camera's goal colours. Removing poles from the world does not help a map that still has them
-// all: the likelihood field scores only where echoes land, and every standing pole the robot sees
-// from its true pose lies on a mapped pole seen from the mirror pose too (the missing poles are
-// negative information this beam model ignores). Tests assert the true pose or its mirror for a
-// whole-field start.
+// field the laser alone can therefore settle on the mirror. Removing poles from the world does not
+// help a map that still has them all: the likelihood field scores only where echoes land, and
+// every standing pole the robot sees from its true pose lies on a mapped pole seen from the
+// mirror pose too (the missing poles are negative information this beam model ignores).
+//
+// The camera breaks the symmetry (an assumed design, not the paper's): with MclConfig::goals set,
+// correct_goals(GoalPercept) multiplies each particle's weight, per sighted goal, by
+//   p(β | x) = (1 − goal_outlier) · N(wrap(β − β̂(x)); 0, σ_β² + goal_sigma²) + goal_outlier / 2π,
+// β̂(x) the bearing of that colour's goal centre from the particle. From the mirror pose the
+// sighted goal's colour lies roughly behind the robot, so the mirror loses a factor of some
+// hundreds per sighting; the uniform term bounds what one wrong blob can do (a sighting no
+// particle explains leaves the weights nearly as they were). The weights are renormalised and
+// the set resampled (low-variance, no injection) when the effective sample size falls below
+// resample_threshold · count — but only once the set has been reduced to `particles` (a global
+// start's set is first thinned by the laser, since a bearing constrains only a line of poses).
+// The goal likelihood does not enter w_slow / w_fast: those compare the laser's fit over time,
+// and a goal seen or not from cycle to cycle would make them jump.
+//
+// Reweighting alone is not enough (measured: the mirror still won 2–4 of 10 whole-field starts):
+// the product over 30 beams is so peaked that the first resampling of a global start, or of a
+// recovery's random particles, keeps copies of one or two lucky particles, and a goal factor of
+// some hundreds cannot outweigh their laser lead; once no particle is left near the true pose,
+// no reweighting brings it back. Hence a mirror test: the laser cannot tell x from its point
+// mirror m(x) about the goals' midpoint (assumed: the map is point-symmetric about it, as every
+// RoboCup field is), so the evidence for "the whole cloud is mirrored" is the goals' alone,
+// log(Σ w·p(β | m(x)) / Σ w·p(β | x)) per percept, at most log(peak / floor) ≈ 6.2 for one
+// sighting with the defaults. It is accumulated as a CUSUM, S = max(0, S + evidence); when S
+// exceeds goal_flip_evidence every particle is replaced by its mirror (weights kept) and S
+// restarts at 0. One wrong blob adds at most ≈ 6.2 < 10 and the next right one takes it back.
 //
 // Deterministic: one seeded std::mt19937_64 with this file's own uniform and Gaussian
 // transformations (std distributions differ between standard libraries), particles processed
@@ -67,6 +89,13 @@
 #include "csf/perception/likelihood_field.hpp"
 
 namespace csf::perception {
+
+/// The centres of the goal lines in the global frame (the field's default: yellow at (−4.5, 0),
+/// the own goal; blue at (4.5, 0)).
+struct MclGoals {
+  Eigen::Vector2d yellow{-4.5, 0.0};
+  Eigen::Vector2d blue{4.5, 0.0};
+};
 
 /// An axis-aligned region of the global frame, [x_min, x_max] × [y_min, y_max].
 struct MclRegion {
@@ -115,6 +144,19 @@ struct MclConfig {
   MclRegion region;
   // Where random particles are injected; none: region.
   std::optional<MclRegion> recovery_region;
+  // Where the goals are, for correct_goals(); none: goal sightings are ignored and the filter is
+  // the laser-only one.
+  std::optional<MclGoals> goals;
+  // A floor on the bearing's standard deviation, added in variance to each sighting's own
+  // (assumed 0.1 rad: a blob's centre is off by a part of the goal's width when a post or a
+  // robot hides some of it, and the robot's heading moves during a camera frame).
+  double goal_sigma = 0.1;  // rad
+  // The share of sightings that are wrong (another colour, a reflection), as a uniform density
+  // over the circle (assumed 0.05).
+  double goal_outlier = 0.05;
+  // The accumulated log-likelihood ratio "mirrored vs as is" at which the cloud is mirrored
+  // (assumed 10: about two consistent sightings with the defaults, more than one wrong blob).
+  double goal_flip_evidence = 10.0;
   // Clustering of the estimate (assumed: a robot's size, and 30°).
   double cluster_cell = 0.5;    // m
   double cluster_radius = 0.5;  // m
@@ -156,8 +198,18 @@ class MonteCarloLocalizer {
   void predict(const model::Odometry& odometry);
   /// Measurement update with the scan, then resampling and injection when due.
   void correct(const model::LaserScan& scan);
+  /// Measurement update with the camera's goal sightings (see the symmetry note above), then
+  /// low-variance resampling (no injection) when the effective sample size is low and the set
+  /// is the tracking one. Does nothing without MclConfig::goals or without sightings. Call it
+  /// before correct(scan) in a cycle: the scan's update then starts from these weights and the
+  /// estimate covers both (after correct(scan) the set may hold injected particles, which the
+  /// goals would weigh but the laser would not yet have).
+  void correct_goals(const model::GoalPercept& goals);
   /// predict, correct, estimate: one cycle.
   model::SelfLocalization update(const model::Odometry& odometry, const model::LaserScan& scan);
+  /// predict, correct_goals, correct, estimate: one cycle with the camera.
+  model::SelfLocalization update(const model::Odometry& odometry, const model::LaserScan& scan,
+                                 const model::GoalPercept& goals);
 
   /// The best cluster's mean and covariance, stamped with the last scan's time: after correct()
   /// the posterior's, before resampling (injected particles are not yet weighed).
@@ -169,6 +221,10 @@ class MonteCarloLocalizer {
   double w_fast() const { return w_fast_; }
   /// Random particles injected at the last resampling, and resamplings so far.
   int last_injected() const { return last_injected_; }
+  /// The goals' accumulated evidence that the cloud is mirrored (the CUSUM S, ≥ 0), and how
+  /// often the cloud was mirrored because of it.
+  double mirror_evidence() const { return mirror_evidence_; }
+  std::int64_t mirror_flips() const { return mirror_flips_; }
   std::int64_t resamplings() const { return resamplings_; }
   const MclConfig& config() const { return config_; }
   const LikelihoodField& map() const { return *map_; }
@@ -193,6 +249,9 @@ class MonteCarloLocalizer {
   int last_injected_ = 0;
   bool lost_ = false;  // the last correct() found w_fast below injection_ratio · w_slow
   std::int64_t resamplings_ = 0;
+  double mirror_evidence_ = 0.0;
+  std::int64_t mirror_flips_ = 0;
+  std::vector<double> mirror_log_likelihood_;
   std::uint64_t scans_ = 0;
 };
 

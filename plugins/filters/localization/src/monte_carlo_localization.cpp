@@ -2,10 +2,12 @@
 // adopted so localization "will still be applicable, even if the number of poles will be cut in
 // half"), weighing laser beams in a likelihood field of the wall faces and all the rules' poles.
 //
+// The camera's goal sightings (csf.model.GoalPercept: bearing and colour) weigh the particles
+// too, so the filter never settles on the mirrored pose (docs/perception_mcl.md).
+//
 // Start: at the given pose (`start = pose`, the kick-off placement), or globally over the own
 // half (`own_half`: the kick-off rule puts every robot there, which also breaks the field's point
-// symmetry) or the whole field (`field`: the filter may then settle on the mirrored pose — a
-// laser cannot tell the goals apart; see docs/perception.md).
+// symmetry) or the whole field (`field`).
 #include <fmt/format.h>
 
 #include <memory>
@@ -46,6 +48,12 @@ const std::vector<RealParameter<MclConfig>> kMcl = {
      &MclConfig::injection_ratio},
     {"max_random_share", "", "at most this share of random particles per update", 0, 1,
      &MclConfig::max_random_share},
+    {"goal_sigma", "rad", "added to a goal sighting's bearing σ (blob errors)", 0, 3.2,
+     &MclConfig::goal_sigma},
+    {"goal_outlier", "", "uniform share of the goal bearing model (a wrong blob)", 0, 1,
+     &MclConfig::goal_outlier},
+    {"goal_flip_evidence", "", "log evidence for the mirrored cloud at which it is flipped", 0, 1e6,
+     &MclConfig::goal_flip_evidence},
 };
 const std::vector<IntegerParameter<MclConfig>> kMclInts = {
     {"particles", "particles while tracking", 10, 1e6, &MclConfig::particles},
@@ -89,6 +97,7 @@ class MonteCarloLocalization : public Component {
     declare(spec, LikelihoodFieldConfig{}, kField);
     return spec.requires_<model::Odometry>()
         .requires_<model::LaserScan>()
+        .requires_<model::GoalPercept>()
         .provides<model::SelfLocalization>();
   }
 
@@ -102,6 +111,13 @@ class MonteCarloLocalization : public Component {
     config.region = {area.x_min, area.y_min, area.x_max, area.y_max};
     const std::string& start = p.string("start");
     if (start == "own_half") config.region.x_max = 0.0;  // own goal at −x
+    // The goals' colours break the field's point symmetry (the laser alone cannot).
+    perception::MclGoals goals;
+    for (const auto end : {sim::End::own, sim::End::opponent}) {
+      const auto goal = field.goal(end);
+      (goal.colour == sim::GoalColour::yellow ? goals.yellow : goals.blue) = goal.centre;
+    }
+    config.goals = goals;
     try {
       mcl_.emplace(likelihood_map(field, map_config), config,
                    static_cast<std::uint64_t>(p.integer("seed")));
@@ -116,8 +132,12 @@ class MonteCarloLocalization : public Component {
 
   void tick(Context& ctx) override {
     if (!ctx.updated<model::LaserScan>() || !ctx.updated<model::Odometry>()) return;
+    const auto& odometry = ctx.read<model::Odometry>();
+    const auto& scan = ctx.read<model::LaserScan>();
     ctx.write<model::SelfLocalization>() =
-        mcl_->update(ctx.read<model::Odometry>(), ctx.read<model::LaserScan>());
+        ctx.updated<model::GoalPercept>()
+            ? mcl_->update(odometry, scan, ctx.read<model::GoalPercept>())
+            : mcl_->update(odometry, scan);
   }
 
  private:

@@ -55,6 +55,7 @@ Drive drive(ComponentHarness& h, const csf::sim::Field& field, const Pose2D& sta
     const auto now = h.clock().now();
     h.put(sensors.odometry(0, now));
     if (scan_every_cycle || k % 2 == 0) h.put(sensors.laser(0, now));
+    if (h.spec().find_parameter("goal_sigma") != nullptr) h.put(sensors.goals(0, now));
     h.tick();
     if (!h.provided<csf::model::SelfLocalization>()) continue;
     ++d.outputs;
@@ -77,7 +78,8 @@ TEST(LocalizationPlugin, DeclaresBothComponents) {
     EXPECT_EQ(spec.kind(), csf::ComponentKind::filter);
     ASSERT_EQ(spec.provided().size(), 1u);
     EXPECT_EQ(spec.provided()[0], csf::RepresentationRef::of<csf::model::SelfLocalization>());
-    EXPECT_EQ(spec.required().size(), 2u);
+    // Odometry and scan; MCL also the goal sightings that break the field's symmetry.
+    EXPECT_EQ(spec.required().size(), std::string(name) == "LineLocalization" ? 2u : 3u);
     EXPECT_NE(spec.find_parameter("field"), nullptr);
     EXPECT_NE(spec.find_parameter("start_x"), nullptr);
   }
@@ -114,6 +116,17 @@ TEST(LocalizationPlugin, MonteCarloLocalizationFindsTheRobotInTheOwnHalf) {
   EXPECT_TRUE(d.last.localized);
   // Includes the global start's first second of search.
   EXPECT_LT(d.mean_error, 0.3);
+}
+
+TEST(LocalizationPlugin, MonteCarloLocalizationFromTheWholeFieldFindsTheTrueEndByTheGoals) {
+  // Facing the blue goal from the opponent half: without the goals' colours the mirrored pose
+  // in the own half fits the laser as well.
+  const Pose2D start{2.0, 0.8, 0.2};
+  ComponentHarness h(plugin().registry(), "MonteCarloLocalization",
+                     {{"start", "field"}, {"seed", std::int64_t{3}}});
+  const auto d = drive(h, csf::sim::Field::rules_2001(), start, 80);
+  EXPECT_TRUE(d.last.localized);
+  EXPECT_GT(d.last.pose.x, 0.0);  // the true half, not the mirror's
 }
 
 TEST(LocalizationPlugin, NoNewScanNoUpdate) {

@@ -10,11 +10,15 @@
 #include <csf/testing/harness.hpp>
 
 #include <cmath>
+#include <cstddef>
+#include <numbers>
 #include <string>
 
 namespace {
 
 using csf::model::BallPercept;
+using csf::model::GoalColour;
+using csf::model::GoalPercept;
 using csf::model::LaserScan;
 using csf::model::Odometry;
 using csf::sim::SensorConfig;
@@ -54,14 +58,17 @@ SensorConfig noise_free() {
   s.odometry.translation_sigma = 0.0;
   s.odometry.rotation_sigma = 0.0;
   s.odometry.heading_drift = 0.0;
+  s.goals.heading_sigma = 0.0;
+  s.goals.miss_probability = 0.0;
   return s;
 }
 
-TEST(SimSensorsPlugin, DeclaresThreeSensorsReadingTheSimulatedRobot) {
+TEST(SimSensorsPlugin, DeclaresFourSensorsReadingTheSimulatedRobot) {
   EXPECT_EQ(plugin().plugin().name, "csf_sim_sensors");
   const std::pair<const char*, csf::RepresentationId> expected[] = {
       {"SimLaser", csf::representation_id<LaserScan>()},
       {"SimBallSensor", csf::representation_id<BallPercept>()},
+      {"SimGoalSensor", csf::representation_id<GoalPercept>()},
       {"SimOdometry", csf::representation_id<Odometry>()},
   };
   for (const auto& [name, provided] : expected) {
@@ -143,6 +150,56 @@ TEST(SimBallSensor, ReportsNotSeenForABallBehindTheRobot) {
   EXPECT_NEAR(ball.get<BallPercept>().range, 1.5, 1e-6);
 }
 
+TEST(SimGoalSensor, GivesTheSuitesGoalPerceptBitForBitForTheSameSeed) {
+  World world(two_robots()), reference_world(two_robots());
+  SensorSuite suite(world, SensorConfig{}, 17), reference(reference_world, SensorConfig{}, 17);
+  SuiteSensorSource source(suite, 0);
+  ComponentHarness goals(plugin().registry(), "SimGoalSensor");
+  int sightings = 0;
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    const csf::TimePoint now = goals.clock().now();
+    goals.put(SimulatedRobot{&source, 0});
+    goals.tick();
+    ASSERT_TRUE(goals.provided<GoalPercept>());
+    const GoalPercept expected = reference.goals(0, now);
+    const GoalPercept& got = goals.get<GoalPercept>();
+    EXPECT_EQ(got.stamp, now);
+    ASSERT_EQ(got.goals.size(), expected.goals.size());
+    for (std::size_t i = 0; i < got.goals.size(); ++i) {
+      EXPECT_EQ(got.goals[i].colour, expected.goals[i].colour);
+      EXPECT_EQ(got.goals[i].bearing, expected.goals[i].bearing);  // bit-identical, noise included
+      EXPECT_EQ(got.goals[i].bearing_variance, expected.goals[i].bearing_variance);
+    }
+    sightings += static_cast<int>(got.goals.size());
+  }
+  EXPECT_GT(sightings, 5);  // robot 0 faces the blue goal: seen in most cycles (5% misses)
+}
+
+TEST(SimGoalSensor, TellsTheEndsApartByColour) {
+  WorldConfig config = two_robots();
+  config.robots[0].pose = {-2.0, 0.0, 0.0};  // facing +x, the opponent (blue) goal
+  World world(config);
+  SensorSuite suite(world, noise_free(), 2);
+  SuiteSensorSource source(suite, 0);
+  ComponentHarness goals(plugin().registry(), "SimGoalSensor");
+  goals.put(SimulatedRobot{&source, 0});
+  goals.tick();
+  ASSERT_TRUE(goals.provided<GoalPercept>());
+  {
+    const GoalPercept& got = goals.get<GoalPercept>();
+    ASSERT_EQ(got.goals.size(), 1u);  // not the yellow goal behind it
+    EXPECT_EQ(got.goals[0].colour, GoalColour::blue);
+    EXPECT_NEAR(got.goals[0].bearing, 0.0, 1e-6);
+  }
+  world.place_robot(0, {-2.0, 0.0, std::numbers::pi});  // facing −x, the own (yellow) goal
+  goals.put(SimulatedRobot{&source, 0});
+  goals.tick();
+  const GoalPercept& got = goals.get<GoalPercept>();
+  ASSERT_EQ(got.goals.size(), 1u);
+  EXPECT_EQ(got.goals[0].colour, GoalColour::yellow);
+  EXPECT_NEAR(got.goals[0].bearing, 0.0, 1e-6);
+}
+
 TEST(SimOdometry, FollowsADrivenRobot) {
   World world(two_robots());
   SensorSuite suite(world, noise_free(), 3);
@@ -189,7 +246,7 @@ TEST(SimOdometry, GivesTheSuitesNoisyDeadReckoningBitForBit) {
 }
 
 TEST(SimSensors, WithoutALinkEachComponentThrowsAnErrorNamingItAndTheMissingInput) {
-  for (const char* name : {"SimLaser", "SimBallSensor", "SimOdometry"}) {
+  for (const char* name : {"SimLaser", "SimBallSensor", "SimGoalSensor", "SimOdometry"}) {
     SCOPED_TRACE(name);
     ComponentHarness harness(plugin().registry(), name);
     harness.put(SimulatedRobot{});  // what a player sees when no host wrote the link
@@ -205,7 +262,7 @@ TEST(SimSensors, WithoutALinkEachComponentThrowsAnErrorNamingItAndTheMissingInpu
     }
     // Nothing half-written is left as this cycle's output.
     for (bool provided : {harness.provided<LaserScan>(), harness.provided<BallPercept>(),
-                          harness.provided<Odometry>()}) {
+                          harness.provided<GoalPercept>(), harness.provided<Odometry>()}) {
       EXPECT_FALSE(provided);
     }
   }

@@ -28,6 +28,8 @@ class RobotSensorSource {
   virtual ~RobotSensorSource() = default;
   virtual model::LaserScan laser(TimePoint now) = 0;
   virtual model::BallPercept ball(TimePoint now) = 0;
+  /// The goals in the camera's view, each with its colour: what tells the field's ends apart.
+  virtual model::GoalPercept goals(TimePoint now) = 0;
   /// Dead reckoning since the previous call: call once per control cycle.
   virtual model::Odometry odometry(TimePoint now) = 0;
 
@@ -57,6 +59,7 @@ class SuiteSensorSource final : public RobotSensorSource {
   SuiteSensorSource(SensorSuite& suite, int robot) : suite_(&suite), robot_(robot) {}
   model::LaserScan laser(TimePoint now) override;
   model::BallPercept ball(TimePoint now) override;
+  model::GoalPercept goals(TimePoint now) override;
   model::Odometry odometry(TimePoint now) override;
   int robot() const { return robot_; }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Sensor models: what the sensor plugins of a simulated robot read — the laser range finder, the
-// camera's ball percept and the wheel odometry — computed from the World's true state with the
-// errors the paper's robots had to cope with (section III). Every figure is configuration; the
-// defaults say where they come from. All noise comes from generators seeded from (seed, robot,
+// camera's ball and goal percepts and the wheel odometry — computed from the World's true state
+// with the errors the paper's robots had to cope with (section III). Every figure is configuration;
+// the defaults say where they come from. All noise comes from generators seeded from (seed, robot,
 // sensor kind), so one sensor's draws never depend on another's and one seed gives identical
 // outputs.
 //
@@ -90,10 +90,24 @@ struct OdometryConfig {
   bool start_at_origin = false;
 };
 
+/// The camera pipeline's goal percept: the goals are large coloured blobs (yellow, blue), so the
+/// pipeline reports the bearing of each goal in view — what tells the field's two ends apart,
+/// which the laser cannot (the field is point-symmetric for it). The camera is the ball sensor's:
+/// a goal is in view when the centre of its goal line lies within BallSensorConfig::fov around
+/// the mount's heading; there is no range limit (a goal is 2 m wide and always big enough) and
+/// no occlusion by robots (a robot hides only part of a goal, assumed). Figures assumed: the
+/// bearing of a wide blob's centre is less accurate than the ball's (2°), and a goal in view is
+/// still missed this often.
+struct GoalSensorConfig {
+  double heading_sigma = 0.035;    // rad (2°), 1σ Gaussian bearing error, assumed
+  double miss_probability = 0.05;  // per goal and call, assumed
+};
+
 struct SensorConfig {
   LaserConfig laser;
   BallSensorConfig ball;
   OdometryConfig odometry;
+  GoalSensorConfig goals;
   // Pose of the top part carrying laser and camera, in the robot frame, per robot index; robots
   // beyond the end use default_mount. Must lie inside the robot's footprint.
   std::vector<csf::model::Pose2D> mounts;
@@ -102,7 +116,7 @@ struct SensorConfig {
 };
 
 /// The sensor kinds, one independent noise stream each per robot.
-enum class SensorKind : std::uint8_t { laser = 1, ball = 2, odometry = 3 };
+enum class SensorKind : std::uint8_t { laser = 1, ball = 2, odometry = 3, goals = 4 };
 
 class SensorSuite {
  public:
@@ -124,6 +138,12 @@ class SensorSuite {
   /// robots' bodies) are judged from the camera, at the mount. range_variance and
   /// heading_variance are the model's, at the true range.
   csf::model::BallPercept ball(int robot, TimePoint now);
+  /// The goals as the robot's camera sees them: for each goal (own, then opponent) whose
+  /// goal-line centre lies in the camera's field of view (BallSensorConfig::fov, judged at the
+  /// mount; no range limit, no occlusion), unless missed, its colour and the bearing of that
+  /// centre from the robot centre in the robot frame, with Gaussian noise
+  /// (GoalSensorConfig::heading_sigma, also the reported variance's root).
+  csf::model::GoalPercept goals(int robot, TimePoint now);
   /// The robot's dead-reckoned pose and velocity since the previous call.
   csf::model::Odometry odometry(int robot, TimePoint now);
 
