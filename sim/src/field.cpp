@@ -97,6 +97,13 @@ void Field::validate() const {
   }
 }
 
+Field Field::of_rules(std::string_view year) {
+  if (year == "2001") return rules_2001();
+  if (year == "2002") return rules_2002();
+  throw Error(ErrorCode::parameter_range,
+              fmt::format("field = '{}' must be 2001 (walls) or 2002 (poles)", year));
+}
+
 Rect Field::playing_area() const {
   return {-half_length(), -half_width(), half_length(), half_width()};
 }

@@ -235,3 +235,15 @@ TEST(Field, ScenarioFilesRemovePoles) {
 }
 
 }  // namespace
+
+TEST(FieldOfRules, NamesTheYearsAndRefusesOthers) {
+  EXPECT_EQ(csf::sim::Field::of_rules("2001").boundary, csf::sim::Boundary::walls);
+  EXPECT_EQ(csf::sim::Field::of_rules("2002").boundary, csf::sim::Boundary::poles);
+  try {
+    (void)csf::sim::Field::of_rules("2003");
+    FAIL() << "no error";
+  } catch (const csf::Error& e) {
+    EXPECT_EQ(e.code(), csf::ErrorCode::parameter_range);
+    EXPECT_STREQ(e.what(), "field = '2003' must be 2001 (walls) or 2002 (poles)");
+  }
+}

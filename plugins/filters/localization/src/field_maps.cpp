@@ -1,18 +1,8 @@
 #include "field_maps.hpp"
 
-#include <fmt/format.h>
-
-#include <csf/error.hpp>
 #include <csf/sim/field_outline.hpp>
 
 namespace csf::localization {
-
-sim::Field field_named(const std::string& name) {
-  if (name == "2001") return sim::Field::rules_2001();
-  if (name == "2002") return sim::Field::rules_2002();
-  throw Error(ErrorCode::parameter_range,
-              fmt::format("field = '{}' must be 2001 (walls) or 2002 (poles)", name));
-}
 
 std::vector<perception::ModelLine> line_model(const sim::Field& field) {
   const auto segments = field.boundary == sim::Boundary::walls ? sim::visible_wall_faces(field)

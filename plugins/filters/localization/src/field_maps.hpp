@@ -5,7 +5,6 @@
 // a robot does not know which poles were taken away). One place, so both components and their
 // tests use the same geometry as the simulator (csf::sim::Field).
 #include <memory>
-#include <string>
 #include <vector>
 
 #include <csf/perception/likelihood_field.hpp>
@@ -14,8 +13,6 @@
 
 namespace csf::localization {
 
-/// "2001" (walls) or "2002" (poles); anything else is csf::Error(parameter_range).
-sim::Field field_named(const std::string& name);
 std::vector<perception::ModelLine> line_model(const sim::Field& field);
 std::shared_ptr<const perception::LikelihoodField> likelihood_map(
     const sim::Field& field, const perception::LikelihoodFieldConfig& config = {});

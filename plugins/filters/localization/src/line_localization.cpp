@@ -136,7 +136,7 @@ class LineLocalization : public Component {
     read(p, config.filter, kFilter);
     PoleLineConfig poles;
     read(p, poles, kPoles, kPoleInts);
-    const sim::Field field = field_named(p.string("field"));
+    const sim::Field field = sim::Field::of_rules(p.string("field"));
     const model::Pose2D start{p.real("start_x"), p.real("start_y"), p.real("start_theta")};
     try {
       localizer_.emplace(

@@ -106,7 +106,7 @@ class MonteCarloLocalization : public Component {
     read(p, config, kMcl, kMclInts);
     LikelihoodFieldConfig map_config;
     read(p, map_config, kField);
-    const sim::Field field = field_named(p.string("field"));
+    const sim::Field field = sim::Field::of_rules(p.string("field"));
     const auto area = field.playing_area();
     config.region = {area.x_min, area.y_min, area.x_max, area.y_max};
     const std::string& start = p.string("start");

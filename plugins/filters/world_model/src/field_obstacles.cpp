@@ -1,7 +1,5 @@
 #include "field_obstacles.hpp"
 
-#include <csf/error.hpp>
-
 namespace csf::world_model {
 
 FieldObstacles field_obstacles(const sim::Field& field) {
@@ -16,13 +14,6 @@ FieldObstacles field_obstacles(const sim::Field& field) {
   }
   for (const auto& p : field.poles()) out.circles.push_back({p.centre, p.radius});
   return out;
-}
-
-sim::Field field_by_rules(const std::string& rules) {
-  if (rules == "2001") return sim::Field::rules_2001();
-  if (rules == "2002") return sim::Field::rules_2002();
-  throw Error(ErrorCode::parameter_range,
-              "field = \"" + rules + "\" must be \"2001\" (walls) or \"2002\" (poles)");
 }
 
 }  // namespace csf::world_model

@@ -2,7 +2,6 @@
 // The static obstacles of a field as the player extraction needs them (global frame): the four
 // faces of every wall block and the boundary poles, from csf::sim::Field — the one description
 // of the field geometry in the tree (tests/perception/player_extraction_test.cpp does the same).
-#include <string>
 #include <vector>
 
 #include <csf/perception/player_extraction.hpp>
@@ -16,8 +15,5 @@ struct FieldObstacles {
 };
 
 FieldObstacles field_obstacles(const sim::Field& field);
-
-/// "2001" (walls) or "2002" (poles); anything else is csf::Error(parameter_range).
-sim::Field field_by_rules(const std::string& rules);
 
 }  // namespace csf::world_model

@@ -88,7 +88,7 @@ class PlayerExtraction final : public csf::Component {
     csf::world_model::validate_as_parameters("PlayerExtraction", "player_extraction.",
                                              [&] { c.validate(); });
     const auto obstacles =
-        csf::world_model::field_obstacles(csf::world_model::field_by_rules(p.string("field")));
+        csf::world_model::field_obstacles(csf::sim::Field::of_rules(p.string("field")));
     extractor_ = std::make_unique<PlayerExtractor>(obstacles.segments, obstacles.circles, c);
   }
 

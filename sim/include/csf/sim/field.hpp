@@ -8,6 +8,7 @@
 // y to the left, metres, radians. The own goal (yellow) is at −x.
 #include <Eigen/Core>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace csf::sim {
@@ -106,6 +107,10 @@ struct Field {
     f.boundary = Boundary::poles;
     return f;
   }
+
+  /// The field of a rules year by name, as plugins take it as a parameter: "2001" (walls) or
+  /// "2002" (poles); anything else is csf::Error(parameter_range).
+  static Field of_rules(std::string_view year);
 
   /// Throws csf::Error(config_invalid) naming the first bad figure, e.g.
   /// "field.goal_width = 6 must be less than field.width = 5".
