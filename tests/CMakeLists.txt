@@ -75,7 +75,11 @@ add_test(NAME networks.lint_clean COMMAND csf lint --werror ${CSF_SHIPPED_NETWOR
 add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.cpp
   sim/scenario_test.cpp
   sim/channel_test.cpp
-  sim/sensors_test.cpp
+  sim/sensors_laser_test.cpp
+  sim/sensors_ball_test.cpp
+  sim/sensors_goals_test.cpp
+  sim/sensors_odometry_test.cpp
+  sim/sensors_suite_test.cpp
   sim/referee_test.cpp
   sim/render_test.cpp
   sim/team_host_test.cpp

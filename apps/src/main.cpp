@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--truth", sim.truth,
                       "Write the ground truth here, one JSON line per cycle ('-': stdout)");
   sim_cmd->add_option("--sensors", sim.sensors,
-                      "Write every robot's laser scan, ball percept and odometry here, one JSON "
-                      "line per robot and cycle");
+                      "Write every robot's laser scan, ball percept, goal sightings and odometry "
+                      "here, one JSON line per robot and cycle");
   sim_cmd->add_option("--events", sim.events,
                       "Write the referee's events here (goals, violations, ...), one JSON line "
                       "each; needs a [referee] in the scenario");

@@ -72,6 +72,16 @@ std::string sensor_line(double t, const std::string& robot, const SensorReadings
   } else {
     line += R"({"seen":false})";
   }
+  // Before the laser, so that the short percepts are not hidden behind 361 ranges.
+  line += R"(,"goals":[)";
+  for (std::size_t i = 0; i < readings.goals.goals.size(); ++i) {
+    const csf::model::GoalSighting& g = readings.goals.goals[i];
+    line +=
+        fmt::format(R"({}{{"colour":"{}","bearing":{},"bearing_variance":{}}})", i == 0 ? "" : ",",
+                    g.colour == csf::model::GoalColour::yellow ? "yellow" : "blue",
+                    number(wrap(g.bearing)), number(g.bearing_variance, 9));
+  }
+  line += ']';
   const auto& l = readings.laser;
   line += fmt::format(R"(,"laser":{{"angle_min":{},"angle_increment":{},"max_range":{},"ranges":[)",
                       number(l.angle_min), number(l.angle_increment, 9), number(l.max_range));

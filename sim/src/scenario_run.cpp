@@ -107,6 +107,7 @@ SensorReadings read_sensors(SensorSuite& suite, int robot, double t) {
   r.odometry = suite.odometry(robot, now);
   r.laser = suite.laser(robot, now);
   r.ball = suite.ball(robot, now);
+  r.goals = suite.goals(robot, now);
   return r;
 }
 

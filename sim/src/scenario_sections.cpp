@@ -45,14 +45,25 @@ void read_odometry(TomlReader& r, const toml::table& t, OdometryConfig& odometry
     odometry.start_at_origin = *v;
 }
 
+// The goal sensor's bearing noise is in degrees like the ball's; its field of view is the ball
+// camera's ([sensors.ball] fov_deg), so it has no fov key of its own.
+void read_goals(TomlReader& r, const toml::table& t, GoalSensorConfig& goals) {
+  const std::string where = "sensors.goals.";
+  r.allow(t, where, {"heading_sigma_deg", "miss_probability"});
+  if (auto v = r.number_in(t, "heading_sigma_deg", where, 0.0, 180.0))
+    goals.heading_sigma = *v * kDegree;
+  if (auto v = r.number_in(t, "miss_probability", where, 0.0, 1.0)) goals.miss_probability = *v;
+}
+
 }  // namespace
 
 void read_sensors(TomlReader& reader, const toml::table& table, SensorConfig& sensors) {
-  reader.allow(table, "sensors.", {"laser", "ball", "odometry"});
+  reader.allow(table, "sensors.", {"laser", "ball", "odometry", "goals"});
   if (auto* t = reader.table(table, "laser", "sensors.")) read_laser(reader, *t, sensors.laser);
   if (auto* t = reader.table(table, "ball", "sensors.")) read_ball(reader, *t, sensors.ball);
   if (auto* t = reader.table(table, "odometry", "sensors."))
     read_odometry(reader, *t, sensors.odometry);
+  if (auto* t = reader.table(table, "goals", "sensors.")) read_goals(reader, *t, sensors.goals);
 }
 
 void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {

@@ -10,9 +10,9 @@
 
 namespace csf::sim::detail {
 
-/// [sensors] with its sub-tables laser, ball and odometry (docs/sim.md lists the keys). Angles
-/// are in degrees in the file. Ranges are checked loosely here (types, signs); the SensorSuite
-/// validates the finished configuration against the world.
+/// [sensors] with its sub-tables laser, ball, odometry and goals (docs/sim.md lists the keys).
+/// Angles are in degrees in the file. Ranges are checked loosely here (types, signs); the
+/// SensorSuite validates the finished configuration against the world.
 void read_sensors(TomlReader& reader, const toml::table& table, SensorConfig& sensors);
 
 /// [referee]: the referee's figures and choices (docs/sim.md) and how the scenario starts. The

@@ -1,11 +1,17 @@
-// csf sim as a user runs it: truth and sensor files, same seed same bytes, pictures, and the
-// failure paths (bad scenario, missing file, unknown robot, unwritable output).
+// csf sim as a user runs it: truth and sensor files (goal sightings included), same seed same
+// bytes, pictures, and the failure paths (bad scenario, missing file, unknown robot, unwritable
+// output).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "apps/run_command.hpp"
 
@@ -55,6 +61,45 @@ TEST_F(SimCli, SameSeedSameBytes) {
           R"({"t":0.000,"ball":[0.000000,0.000000,0.000000,0.000000],"robots":[{"id":"own-keeper","team":0,)",
           0),
       0u);
+}
+
+// The kick-off's own-2 stands still at (−2.5, 1.2) facing +x, opp-2 at (1.5, 1.0) facing −x: each
+// has the other team's goal (goal-line centre (±4.5, 0)) in view, the own goal behind it. With the
+// default figures (σ = 2°, 5% misses) the sightings lie within a few σ of the true bearing.
+TEST_F(SimCli, SensorLinesHoldGoalSightingsWithPlausibleBearings) {
+  auto r = run("sim --scenario " + kKickoff + " --seed 2 --seconds 1 --quiet --sensors " +
+               path("s.jsonl"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  struct Expected {
+    std::string colour;
+    double bearing;
+    int seen = 0;
+  };
+  std::map<std::string, Expected> expected = {
+      {"own-2", {"blue", std::atan2(-1.2, 7.0)}},
+      {"opp-2", {"yellow", std::atan2(1.0, 6.0)}},
+  };
+  constexpr double kSigma = 0.035;
+  std::istringstream lines(slurp(path("s.jsonl")));
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    const auto j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j["goals"].is_array()) << line;
+    EXPECT_LE(j["goals"].size(), 2u) << line;
+    const auto it = expected.find(j["robot"].get<std::string>());
+    if (it == expected.end()) continue;
+    for (const auto& g : j["goals"]) {
+      EXPECT_EQ(g["colour"], it->second.colour) << line;
+      EXPECT_NEAR(g["bearing"].get<double>(), it->second.bearing, 5 * kSigma) << line;
+      EXPECT_NEAR(g["bearing_variance"].get<double>(), kSigma * kSigma, 1e-9) << line;
+      ++it->second.seen;
+    }
+  }
+  EXPECT_EQ(n, 10 * 8);  // ten cycles, eight robots
+  // Ten looks each, 5% missed: fewer than 6 sightings has a probability below 1e-4.
+  for (const auto& [robot, e] : expected) EXPECT_GE(e.seen, 6) << robot;
 }
 
 TEST_F(SimCli, TruthToStdout) {

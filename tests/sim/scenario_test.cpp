@@ -16,6 +16,7 @@ namespace {
 
 using csf::sim::parse_scenario_string;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::filesystem::path kScenarios = std::filesystem::path(CSF_SOURCE_DIR) / "sim/scenarios";
 
@@ -186,6 +187,69 @@ TEST(Scenario, SensorLinesHoldLaserBallAndOdometry) {
   EXPECT_THAT(line, HasSubstr(R"({"t":0.100,"robot":"own-1","odometry":{"pose":[)"));
 }
 
+TEST(Scenario, GoalSensorTableSetsEveryFigure) {
+  const auto s = parse_ok(R"([sensors.goals]
+heading_sigma_deg = 3
+miss_probability = 0.25
+)");
+  EXPECT_NEAR(s.sensors.goals.heading_sigma, 3.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(s.sensors.goals.miss_probability, 0.25);
+  // Without the table the figures are GoalSensorConfig's defaults.
+  const auto plain = parse_ok("[sensors.ball]\nmiss_probability = 0.1\n");
+  EXPECT_DOUBLE_EQ(plain.sensors.goals.heading_sigma, csf::sim::GoalSensorConfig{}.heading_sigma);
+  EXPECT_DOUBLE_EQ(plain.sensors.goals.miss_probability,
+                   csf::sim::GoalSensorConfig{}.miss_probability);
+}
+
+// The goal sightings in the sensor lines, with the [sensors.goals] figures of the file: exact
+// bearings without noise, none at all when every goal is missed.
+TEST(Scenario, SensorLinesHoldTheGoalsInView) {
+  const std::string robots = R"(
+[[robot]]
+name = "east"
+pose = [-2.0, -1.0, 0.0]
+[[robot]]
+name = "west"
+pose = [2.0, 1.0, 180.0]
+[[robot]]
+name = "south"
+pose = [0.0, 1.0, -90.0]
+)";
+  const auto exact =
+      parse_ok(robots + "[sensors.goals]\nheading_sigma_deg = 0\nmiss_probability = 0\n");
+  std::string sensors;
+  run_truth(exact, 5, 0.3, &sensors);
+  std::istringstream lines(sensors);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ++n;
+    const auto& goals = j["goals"];
+    ASSERT_TRUE(goals.is_array()) << line;
+    const std::string robot = j["robot"].get<std::string>();
+    if (robot == "south") {
+      // Facing −y with a 90° camera: both goals lie ≈ 78° off the heading, out of view.
+      EXPECT_TRUE(goals.empty()) << line;
+      continue;
+    }
+    ASSERT_EQ(goals.size(), 1u) << line;
+    // east looks at the blue goal at +x (goal-line centre (4.5, 0)), west at the yellow one at
+    // −x; each sees its goal 6.5 m ahead and 1 m to the left.
+    EXPECT_EQ(goals[0]["colour"], robot == "east" ? "blue" : "yellow") << line;
+    EXPECT_NEAR(goals[0]["bearing"].get<double>(), std::atan2(1.0, 6.5), 1e-6) << line;
+    EXPECT_DOUBLE_EQ(goals[0]["bearing_variance"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(n, 3 * 3);
+  EXPECT_THAT(sensors, HasSubstr(R"("goals":[{"colour":"blue","bearing":0.152649,)"
+                                 R"("bearing_variance":0.000000000}],"laser":)"));
+
+  const auto blind = parse_ok(robots + "[sensors.goals]\nmiss_probability = 1\n");
+  run_truth(blind, 5, 0.3, &sensors);
+  EXPECT_THAT(sensors, Not(HasSubstr(R"("colour")")));
+  EXPECT_THAT(sensors, HasSubstr(R"("goals":[],"laser":)"));
+}
+
 TEST(ScenarioReferee, TenSecondRuleScenarioRecordsOneViolationForTheFieldPlayer) {
   const auto parsed = csf::sim::parse_scenario_file(kScenarios / "penalty_area_10s.toml");
   ASSERT_TRUE(parsed.ok()) << all_problems(parsed);
@@ -330,6 +394,38 @@ false_ball = { robot = "own-3", position = [0.0, 1.5] }
   EXPECT_THAT(text, HasSubstr("sensors.toml:7:20: error: 'sensors.ball.miss_probability' = 1.5"));
   EXPECT_THAT(text, HasSubstr("sensors.toml:9:1: error: unknown key 'sensors.odometry.drift'"));
   EXPECT_THAT(text, HasSubstr("names no robot of the scenario; did you mean 'own-2'?"));
+}
+
+TEST(ScenarioErrors, BadGoalSensorFigures) {
+  auto parsed = parse_scenario_string(R"([sensors.goals]
+heading_sigma_deg = "two"
+miss_probability = 1.5
+fov_deg = 90.0
+miss_probabilty = 0.1
+)",
+                                      "goals.toml");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.problems.size(), 4u) << all_problems(parsed);
+  const std::string text = all_problems(parsed);
+  EXPECT_THAT(
+      text,
+      HasSubstr("goals.toml:2:21: error: 'sensors.goals.heading_sigma_deg' must be a number"));
+  EXPECT_THAT(text, HasSubstr("goals.toml:3:20: error: 'sensors.goals.miss_probability' = 1.5 is "
+                              "out of range; allowed: [0, 1]"));
+  EXPECT_THAT(text, HasSubstr("goals.toml:4:1: error: unknown key 'sensors.goals.fov_deg'"));
+  EXPECT_THAT(text, HasSubstr("known keys: heading_sigma_deg, miss_probability"));
+  EXPECT_THAT(text, HasSubstr("goals.toml:5:1: error: unknown key 'sensors.goals.miss_probabilty'; "
+                              "did you mean 'miss_probability'?"));
+
+  auto range = parse_scenario_string("[sensors.goals]\nheading_sigma_deg = -1\n", "goals.toml");
+  ASSERT_FALSE(range.ok());
+  EXPECT_THAT(all_problems(range), HasSubstr("goals.toml:2:21: error: "
+                                             "'sensors.goals.heading_sigma_deg' = -1 is out of "
+                                             "range; allowed: [0, 180]"));
+  auto not_a_table = parse_scenario_string("[sensors]\ngoals = 2\n", "goals.toml");
+  ASSERT_FALSE(not_a_table.ok());
+  EXPECT_THAT(all_problems(not_a_table),
+              HasSubstr("goals.toml:2:9: error: 'sensors.goals' must be a table"));
 }
 
 TEST(ScenarioErrors, SyntaxErrorAndWrongTypes) {

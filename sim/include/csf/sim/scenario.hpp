@@ -149,13 +149,17 @@ struct SensorReadings {
   csf::model::LaserScan laser;
   csf::model::BallPercept ball;
   csf::model::Odometry odometry;
+  csf::model::GoalPercept goals;
 };
-/// Reads all three sensors of a robot (in the order odometry, laser, ball) at time `t`.
+/// Reads all four sensors of a robot (in the order odometry, laser, ball, goals) at time `t`.
+/// Each sensor has its own noise stream, so reading the goals changes no other reading.
 SensorReadings read_sensors(SensorSuite& suite, int robot, double t);
 /// One line of sensor readings (no newline): {"t":..,"robot":name,"odometry":{"pose":[x,y,θ],
 /// "velocity":[vx,vy,ω]},"ball":{"seen":true,"heading":..,"range":..,"heading_variance":..,
-/// "range_variance":..} or {"seen":false},"laser":{"angle_min":..,"angle_increment":..,
-/// "max_range":..,"ranges":[..]}}. Same formatting rules as truth_line.
+/// "range_variance":..} or {"seen":false},"goals":[{"colour":"yellow"|"blue","bearing":..,
+/// "bearing_variance":..},..],"laser":{"angle_min":..,"angle_increment":..,"max_range":..,
+/// "ranges":[..]}}. goals lists the goals in view (0, 1 or 2; own first). Same formatting rules
+/// as truth_line.
 std::string sensor_line(double t, const std::string& robot, const SensorReadings& readings);
 
 /// The states of a run, for pictures: one entry per written truth line.
