@@ -4,6 +4,7 @@ add_subdirectory(plugins)
 # The kernel's unit tests: one executable, to keep link time down.
 add_executable(kernel_tests
   kernel/parameters_test.cpp
+  kernel/parameter_binding_test.cpp
   kernel/representation_test.cpp
   kernel/loader_test.cpp
   kernel/schedule_test.cpp

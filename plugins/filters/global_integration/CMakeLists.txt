@@ -6,7 +6,7 @@
 csf_add_plugin(NAME csf_global_integration
   SOURCES
     src/plugin.cpp
-    src/parameter_table.cpp
+    src/settings.cpp
     src/observation_reader.cpp
     src/global_integration.cpp
   LINK csf::perception csf_global_integration_api fmt::fmt)

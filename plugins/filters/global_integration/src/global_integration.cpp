@@ -31,7 +31,7 @@
 #include <optional>
 
 #include "observation_reader.hpp"
-#include "parameter_table.hpp"
+#include "settings.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include <csf/perception/ball_observation.hpp>
 #include <csf/perception/player_tracker.hpp>
 
-#include "parameter_table.hpp"
+#include "settings.hpp"
 
 namespace csf::global_integration {
 

@@ -13,84 +13,77 @@
 #include <csf/error.hpp>
 #include <csf/model/localization.hpp>
 #include <csf/model/sensors.hpp>
+#include <csf/parameter_binding.hpp>
 #include <csf/perception/laser_localizer.hpp>
 #include <csf/perception/pole_lines.hpp>
 #include <csf/plugin.hpp>
 
 #include "field_maps.hpp"
-#include "parameter_table.hpp"
 
 namespace csf::localization {
 namespace {
 
 using perception::LaserLocalizerConfig;
-using perception::LineExtractionConfig;
-using perception::LineMatchingConfig;
 using perception::PoleLineConfig;
-using perception::PoseFilterConfig;
 
-const std::vector<RealParameter<LaserLocalizerConfig>> kLocalizer = {
-    {"start_position_sigma", "m", "1σ of the start pose's position", 1e-4, 10,
-     &LaserLocalizerConfig::start_position_sigma},
-    {"start_heading_sigma", "rad", "1σ of the start pose's heading", 1e-4, 3.2,
-     &LaserLocalizerConfig::start_heading_sigma},
-    {"lost_sigma", "m", "beyond this position σ the pose is reported as not localized", 1e-3, 100,
-     &LaserLocalizerConfig::lost_sigma},
-};
-const std::vector<IntegerParameter<LaserLocalizerConfig>> kLocalizerInts = {
-    {"reinit_after", "consecutive rejected matches after which the filter is reset to the match", 1,
-     1e6, &LaserLocalizerConfig::reinit_after},
-};
-const std::vector<RealParameter<LineExtractionConfig>> kExtraction = {
-    {"line_max_gap", "m", "neighbouring scan points farther apart start a new line", 0.01, 5,
-     &LineExtractionConfig::max_gap},
-    {"line_split_distance", "m", "split a segment where a point is farther from its chord", 1e-3, 1,
-     &LineExtractionConfig::split_distance},
-    {"line_merge_angle", "rad", "merge neighbouring segments closer in direction than this", 0, 1.6,
-     &LineExtractionConfig::merge_angle},
-    {"line_min_length", "m", "shorter lines are not walls (robots are about 0.45 m)", 0.01, 20,
-     &LineExtractionConfig::min_length},
-};
-const std::vector<IntegerParameter<LineExtractionConfig>> kExtractionInts = {
-    {"line_min_points", "lines of fewer scan points are dropped", 2, 1e5,
-     &LineExtractionConfig::min_points},
-};
-const std::vector<RealParameter<LineMatchingConfig>> kMatching = {
-    {"match_gate_angle", "rad", "a scan line matches a model line this close in direction", 1e-3,
-     1.6, &LineMatchingConfig::gate_angle},
-    {"match_gate_distance", "m", "... and this close in distance", 1e-3, 10,
-     &LineMatchingConfig::gate_distance},
-    {"match_max_rms", "m", "a match with larger point residuals is refused", 1e-4, 1,
-     &LineMatchingConfig::max_rms},
-    {"match_min_sigma", "m", "floor of the match's position σ", 1e-5, 1,
-     &LineMatchingConfig::min_sigma},
-};
-const std::vector<RealParameter<PoseFilterConfig>> kFilter = {
-    {"odometry_translation_sigma", "", "odometry error: share of the distance, 1σ", 0, 1,
-     &PoseFilterConfig::translation_sigma},
-    {"odometry_lateral_sigma", "m/m", "odometry error sideways per metre travelled, 1σ", 0, 1,
-     &PoseFilterConfig::lateral_sigma},
-    {"odometry_rotation_sigma", "", "odometry error: share of the turned angle, 1σ", 0, 1,
-     &PoseFilterConfig::rotation_sigma},
-    {"odometry_rotation_per_metre", "rad/m", "heading error per metre travelled, 1σ", 0, 1,
-     &PoseFilterConfig::rotation_per_metre},
-    {"odometry_heading_drift", "rad/sqrt(s)", "heading random walk", 0, 1,
-     &PoseFilterConfig::heading_drift},
-    {"innovation_gate", "", "Mahalanobis gate (χ², 3 degrees of freedom) for a scan match", 0.1,
-     1e6, &PoseFilterConfig::gate},
-};
-const std::vector<RealParameter<PoleLineConfig>> kPoles = {
-    {"pole_spacing", "m", "the known distance between neighbouring poles (2002)", 0.05, 5,
-     &PoleLineConfig::pole_spacing},
-    {"pole_spacing_tolerance", "m", "a gap within this of the spacing is a virtual line", 1e-3, 1,
-     &PoleLineConfig::spacing_tolerance},
-    {"pole_min_length", "m", "shorter candidate lines are not matched", 0.05, 20,
-     &PoleLineConfig::min_length},
-};
-const std::vector<IntegerParameter<PoleLineConfig>> kPoleInts = {
-    {"pole_min_virtual_lines", "candidate lines of fewer virtual lines are not matched", 1, 1000,
-     &PoleLineConfig::min_virtual_lines},
-};
+// The filter's parameters, bound to the library's config (nested: the line extraction, matching
+// and pose filter parts) and to the pole extractor's.
+const ParameterBindings<LaserLocalizerConfig> kLocalizer =
+    ParameterBindings<LaserLocalizerConfig>()
+        .real("start_position_sigma", &LaserLocalizerConfig::start_position_sigma, "m",
+              "1σ of the start pose's position", {1e-4, 10})
+        .real("start_heading_sigma", &LaserLocalizerConfig::start_heading_sigma, "rad",
+              "1σ of the start pose's heading", {1e-4, 3.2})
+        .real("lost_sigma", &LaserLocalizerConfig::lost_sigma, "m",
+              "beyond this position σ the pose is reported as not localized", {1e-3, 100})
+        .integer("reinit_after", &LaserLocalizerConfig::reinit_after,
+                 "consecutive rejected matches after which the filter is reset to the match",
+                 {1, 1e6})
+        // Line extraction.
+        .real("line_max_gap", [](auto& c) -> auto& { return c.extraction.max_gap; }, "m",
+              "neighbouring scan points farther apart start a new line", {0.01, 5})
+        .real("line_split_distance", [](auto& c) -> auto& { return c.extraction.split_distance; },
+              "m", "split a segment where a point is farther from its chord", {1e-3, 1})
+        .real("line_merge_angle", [](auto& c) -> auto& { return c.extraction.merge_angle; }, "rad",
+              "merge neighbouring segments closer in direction than this", {0, 1.6})
+        .real("line_min_length", [](auto& c) -> auto& { return c.extraction.min_length; }, "m",
+              "shorter lines are not walls (robots are about 0.45 m)", {0.01, 20})
+        .integer("line_min_points", [](auto& c) -> auto& { return c.extraction.min_points; },
+                 "lines of fewer scan points are dropped", {2, 1e5})
+        // Line matching.
+        .real("match_gate_angle", [](auto& c) -> auto& { return c.matching.gate_angle; }, "rad",
+              "a scan line matches a model line this close in direction", {1e-3, 1.6})
+        .real("match_gate_distance", [](auto& c) -> auto& { return c.matching.gate_distance; }, "m",
+              "... and this close in distance", {1e-3, 10})
+        .real("match_max_rms", [](auto& c) -> auto& { return c.matching.max_rms; }, "m",
+              "a match with larger point residuals is refused", {1e-4, 1})
+        .real("match_min_sigma", [](auto& c) -> auto& { return c.matching.min_sigma; }, "m",
+              "floor of the match's position σ", {1e-5, 1})
+        // Pose filter.
+        .real("odometry_translation_sigma",
+              [](auto& c) -> auto& { return c.filter.translation_sigma; }, "",
+              "odometry error: share of the distance, 1σ", {0, 1})
+        .real("odometry_lateral_sigma", [](auto& c) -> auto& { return c.filter.lateral_sigma; },
+              "m/m", "odometry error sideways per metre travelled, 1σ", {0, 1})
+        .real("odometry_rotation_sigma", [](auto& c) -> auto& { return c.filter.rotation_sigma; },
+              "", "odometry error: share of the turned angle, 1σ", {0, 1})
+        .real("odometry_rotation_per_metre",
+              [](auto& c) -> auto& { return c.filter.rotation_per_metre; }, "rad/m",
+              "heading error per metre travelled, 1σ", {0, 1})
+        .real("odometry_heading_drift", [](auto& c) -> auto& { return c.filter.heading_drift; },
+              "rad/sqrt(s)", "heading random walk", {0, 1})
+        .real("innovation_gate", [](auto& c) -> auto& { return c.filter.gate; }, "",
+              "Mahalanobis gate (χ², 3 degrees of freedom) for a scan match", {0.1, 1e6});
+const ParameterBindings<PoleLineConfig> kPoles =
+    ParameterBindings<PoleLineConfig>()
+        .real("pole_spacing", &PoleLineConfig::pole_spacing, "m",
+              "the known distance between neighbouring poles (2002)", {0.05, 5})
+        .real("pole_spacing_tolerance", &PoleLineConfig::spacing_tolerance, "m",
+              "a gap within this of the spacing is a virtual line", {1e-3, 1})
+        .real("pole_min_length", &PoleLineConfig::min_length, "m",
+              "shorter candidate lines are not matched", {0.05, 20})
+        .integer("pole_min_virtual_lines", &PoleLineConfig::min_virtual_lines,
+                 "candidate lines of fewer virtual lines are not matched", {1, 1000});
 
 // The candidate lines of the pole field, in the form the matcher takes (no points: the pole
 // centres are the lines' only evidence).
@@ -117,12 +110,8 @@ class LineLocalization : public Component {
         // MCL takes a seed; this filter is deterministic but accepts one, so a setup can swap
         // the two components without editing parameters.
         .parameter(ParameterSpec::integer("seed", 0, "unused (deterministic filter)"));
-    const LaserLocalizerConfig d;
-    declare(spec, d, kLocalizer, kLocalizerInts);
-    declare(spec, d.extraction, kExtraction, kExtractionInts);
-    declare(spec, d.matching, kMatching);
-    declare(spec, d.filter, kFilter);
-    declare(spec, PoleLineConfig{}, kPoles, kPoleInts);
+    kLocalizer.declare(spec, LaserLocalizerConfig{});
+    kPoles.declare(spec, PoleLineConfig{});
     return spec.requires_<model::Odometry>()
         .requires_<model::LaserScan>()
         .provides<model::SelfLocalization>();
@@ -130,12 +119,9 @@ class LineLocalization : public Component {
 
   void configure(const Parameters& p) override {
     LaserLocalizerConfig config;
-    read(p, config, kLocalizer, kLocalizerInts);
-    read(p, config.extraction, kExtraction, kExtractionInts);
-    read(p, config.matching, kMatching);
-    read(p, config.filter, kFilter);
+    kLocalizer.read(p, config);
     PoleLineConfig poles;
-    read(p, poles, kPoles, kPoleInts);
+    kPoles.read(p, poles);
     const sim::Field field = sim::Field::of_rules(p.string("field"));
     const model::Pose2D start{p.real("start_x"), p.real("start_y"), p.real("start_theta")};
     try {

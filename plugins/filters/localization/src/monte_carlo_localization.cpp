@@ -17,11 +17,11 @@
 #include <csf/error.hpp>
 #include <csf/model/localization.hpp>
 #include <csf/model/sensors.hpp>
+#include <csf/parameter_binding.hpp>
 #include <csf/perception/mcl.hpp>
 #include <csf/plugin.hpp>
 
 #include "field_maps.hpp"
-#include "parameter_table.hpp"
 
 namespace csf::localization {
 namespace {
@@ -29,47 +29,46 @@ namespace {
 using perception::LikelihoodFieldConfig;
 using perception::MclConfig;
 
-const std::vector<RealParameter<MclConfig>> kMcl = {
-    {"alpha_trans_per_trans", "m/m", "odometry motion noise: translation per translation", 0, 10,
-     &MclConfig::alpha_trans_per_trans},
-    {"alpha_trans_per_rot", "m/rad", "odometry motion noise: translation per rotation", 0, 10,
-     &MclConfig::alpha_trans_per_rot},
-    {"alpha_rot_per_rot", "rad/rad", "odometry motion noise: rotation per rotation", 0, 10,
-     &MclConfig::alpha_rot_per_rot},
-    {"alpha_rot_per_trans", "rad/m", "odometry motion noise: rotation per translation", 0, 10,
-     &MclConfig::alpha_rot_per_trans},
-    {"resample_threshold", "", "resample below this effective share of the particles", 0, 1,
-     &MclConfig::resample_threshold},
-    {"alpha_slow", "", "Augmented MCL: long-term likelihood average rate", 0, 1,
-     &MclConfig::alpha_slow},
-    {"alpha_fast", "", "Augmented MCL: short-term likelihood average rate", 0, 1,
-     &MclConfig::alpha_fast},
-    {"injection_ratio", "", "random particles when w_fast < ratio · w_slow", 0, 10,
-     &MclConfig::injection_ratio},
-    {"max_random_share", "", "at most this share of random particles per update", 0, 1,
-     &MclConfig::max_random_share},
-    {"goal_sigma", "rad", "added to a goal sighting's bearing σ (blob errors)", 0, 3.2,
-     &MclConfig::goal_sigma},
-    {"goal_outlier", "", "uniform share of the goal bearing model (a wrong blob)", 0, 1,
-     &MclConfig::goal_outlier},
-    {"goal_flip_evidence", "", "log evidence for the mirrored cloud at which it is flipped", 0, 1e6,
-     &MclConfig::goal_flip_evidence},
-};
-const std::vector<IntegerParameter<MclConfig>> kMclInts = {
-    {"particles", "particles while tracking", 10, 1e6, &MclConfig::particles},
-    {"global_particles", "particles for a global start", 10, 1e7, &MclConfig::global_particles},
-    {"beams", "laser beams per measurement update", 1, 10000, &MclConfig::beams},
-};
-const std::vector<RealParameter<LikelihoodFieldConfig>> kField = {
-    {"map_resolution", "m", "cell size of the likelihood field", 1e-3, 1,
-     &LikelihoodFieldConfig::resolution},
-    {"sigma_hit", "m", "σ of a beam end point around the nearest obstacle", 1e-3, 5,
-     &LikelihoodFieldConfig::sigma_hit},
-    {"z_hit", "", "weight of the Gaussian part of the beam model", 0, 1,
-     &LikelihoodFieldConfig::z_hit},
-    {"z_rand", "", "weight of the uniform part (robots, misses)", 0, 1,
-     &LikelihoodFieldConfig::z_rand},
-};
+const ParameterBindings<MclConfig> kMcl =
+    ParameterBindings<MclConfig>()
+        .real("alpha_trans_per_trans", &MclConfig::alpha_trans_per_trans, "m/m",
+              "odometry motion noise: translation per translation", {0, 10})
+        .real("alpha_trans_per_rot", &MclConfig::alpha_trans_per_rot, "m/rad",
+              "odometry motion noise: translation per rotation", {0, 10})
+        .real("alpha_rot_per_rot", &MclConfig::alpha_rot_per_rot, "rad/rad",
+              "odometry motion noise: rotation per rotation", {0, 10})
+        .real("alpha_rot_per_trans", &MclConfig::alpha_rot_per_trans, "rad/m",
+              "odometry motion noise: rotation per translation", {0, 10})
+        .real("resample_threshold", &MclConfig::resample_threshold, "",
+              "resample below this effective share of the particles", {0, 1})
+        .real("alpha_slow", &MclConfig::alpha_slow, "",
+              "Augmented MCL: long-term likelihood average rate", {0, 1})
+        .real("alpha_fast", &MclConfig::alpha_fast, "",
+              "Augmented MCL: short-term likelihood average rate", {0, 1})
+        .real("injection_ratio", &MclConfig::injection_ratio, "",
+              "random particles when w_fast < ratio · w_slow", {0, 10})
+        .real("max_random_share", &MclConfig::max_random_share, "",
+              "at most this share of random particles per update", {0, 1})
+        .real("goal_sigma", &MclConfig::goal_sigma, "rad",
+              "added to a goal sighting's bearing σ (blob errors)", {0, 3.2})
+        .real("goal_outlier", &MclConfig::goal_outlier, "",
+              "uniform share of the goal bearing model (a wrong blob)", {0, 1})
+        .real("goal_flip_evidence", &MclConfig::goal_flip_evidence, "",
+              "log evidence for the mirrored cloud at which it is flipped", {0, 1e6})
+        .integer("particles", &MclConfig::particles, "particles while tracking", {10, 1e6})
+        .integer("global_particles", &MclConfig::global_particles, "particles for a global start",
+                 {10, 1e7})
+        .integer("beams", &MclConfig::beams, "laser beams per measurement update", {1, 10000});
+const ParameterBindings<LikelihoodFieldConfig> kField =
+    ParameterBindings<LikelihoodFieldConfig>()
+        .real("map_resolution", &LikelihoodFieldConfig::resolution, "m",
+              "cell size of the likelihood field", {1e-3, 1})
+        .real("sigma_hit", &LikelihoodFieldConfig::sigma_hit, "m",
+              "σ of a beam end point around the nearest obstacle", {1e-3, 5})
+        .real("z_hit", &LikelihoodFieldConfig::z_hit, "",
+              "weight of the Gaussian part of the beam model", {0, 1})
+        .real("z_rand", &LikelihoodFieldConfig::z_rand, "",
+              "weight of the uniform part (robots, misses)", {0, 1});
 
 class MonteCarloLocalization : public Component {
  public:
@@ -93,8 +92,8 @@ class MonteCarloLocalization : public Component {
                 .range(1e-4, 3.2))
         .parameter(ParameterSpec::integer("seed", 1, "random numbers; one seed, one run")
                        .range(0, 9.0e15));
-    declare(spec, MclConfig{}, kMcl, kMclInts);
-    declare(spec, LikelihoodFieldConfig{}, kField);
+    kMcl.declare(spec, MclConfig{});
+    kField.declare(spec, LikelihoodFieldConfig{});
     return spec.requires_<model::Odometry>()
         .requires_<model::LaserScan>()
         .requires_<model::GoalPercept>()
@@ -103,9 +102,9 @@ class MonteCarloLocalization : public Component {
 
   void configure(const Parameters& p) override {
     MclConfig config;
-    read(p, config, kMcl, kMclInts);
+    kMcl.read(p, config);
     LikelihoodFieldConfig map_config;
-    read(p, map_config, kField);
+    kField.read(p, map_config);
     const sim::Field field = sim::Field::of_rules(p.string("field"));
     const auto area = field.playing_area();
     config.region = {area.x_min, area.y_min, area.x_max, area.y_max};

@@ -2,13 +2,12 @@
 // The parameters of GlobalIntegration. Every figure of the global ball filter (GlobalBallFilter:
 // observation model eqs. 7–8, Kalman filter eqs. 9–11, Markov grid eqs. 12–15, gates, timeout)
 // and of the player tracker (PlayerTracker: gate, timeout, Σ_a of eq. 4, Σ_s) is a component
-// parameter. One table binds each parameter name to its member of perception::FusionConfig (the
+// parameter, bound (csf::ParameterBindings) to its member of perception::FusionConfig (the
 // configuration `csf fuse` uses too) and to the key the config's validate() names, so defaults
 // come from the library (one source of the figures), and a validate() error is reported with the
 // parameter the user wrote. Sources of the defaults: docs/perception.md and
 // docs/plugins_perception.md.
 #include <chrono>
-#include <cstdint>
 
 #include <csf/component.hpp>
 #include <csf/perception/fusion_replay.hpp>
