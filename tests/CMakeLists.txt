@@ -107,7 +107,10 @@ add_executable(perception_tests
   perception/line_extraction_test.cpp
   perception/line_localization_test.cpp
   perception/pole_lines_test.cpp
-  perception/mcl_test.cpp)
+  perception/mcl_test.cpp
+  perception/mcl_global_test.cpp
+  perception/mcl_goals_test.cpp
+  perception/mcl_robustness_test.cpp)
 target_link_libraries(perception_tests PRIVATE csf::perception csf::sim GTest::gtest_main GTest::gmock
                                                nlohmann_json::nlohmann_json csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

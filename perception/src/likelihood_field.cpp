@@ -62,13 +62,30 @@ void LikelihoodFieldConfig::validate() const {
   c.require(z_rand > 0.0 || z_hit > 0.0, "z_rand", z_rand,
             "positive when likelihood_field.z_hit is 0");
   c.positive("max_range", max_range);
+  c.positive("sigma_behind", sigma_behind);
+  c.non_negative("behind_tolerance", behind_tolerance);
 }
 
 LikelihoodField::LikelihoodField(const std::vector<StaticSegment>& segments,
                                  const std::vector<StaticCircle>& circles,
-                                 LikelihoodFieldConfig config)
-    : segments_(segments), circles_(circles), config_(config) {
+                                 LikelihoodFieldConfig config, MapSpace space)
+    : segments_(segments), circles_(circles), space_(std::move(space)), config_(config) {
   config_.validate();
+  const auto check = [](const std::vector<MapRect>& rects, const char* kind) {
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      const auto& r = rects[i];
+      const bool ok = std::isfinite(r.x_min) && std::isfinite(r.y_min) && std::isfinite(r.x_max) &&
+                      std::isfinite(r.y_max) && r.x_max >= r.x_min && r.y_max >= r.y_min;
+      if (!ok) {
+        throw Error(ErrorCode::config_invalid,
+                    fmt::format("likelihood_field: {} region {} = [{}, {}] × [{}, {}] is not a "
+                                "finite rectangle with min <= max",
+                                kind, i, r.x_min, r.x_max, r.y_min, r.y_max));
+      }
+    }
+  };
+  check(space_.free, "free");
+  check(space_.solid, "solid");
   if (segments_.empty() && circles_.empty()) {
     throw Error(ErrorCode::config_invalid, "likelihood_field: the map has no obstacles");
   }
@@ -135,6 +152,17 @@ LikelihoodField::LikelihoodField(const std::vector<StaticSegment>& segments,
     fill(box_of(c), [&c](double x, double y) { return circle_distance(c, x, y); });
   }
 
+  if (!space_.free.empty() || !space_.solid.empty()) {
+    for (int j = 0; j < rows_; ++j) {
+      float* row = distances_.data() + static_cast<std::size_t>(j) * columns_;
+      for (int i = 0; i < columns_; ++i) {
+        if (behind_surface(x0_ + res * i, y0_ + res * j)) {
+          row[i] = static_cast<float>(behind_distance(row[i]));
+        }
+      }
+    }
+  }
+
   hit_norm_ = config_.z_hit / (std::sqrt(2.0 * std::numbers::pi) * config_.sigma_hit);
   hit_exponent_ = -0.5 / (config_.sigma_hit * config_.sigma_hit);
   rand_density_ = config_.z_rand / config_.max_range;
@@ -167,11 +195,31 @@ double LikelihoodField::exact_distance(const Eigen::Vector2d& p) const {
   double best = config_.max_distance;
   for (const auto& s : segments_) best = std::min(best, segment_distance(s, p.x(), p.y()));
   for (const auto& c : circles_) best = std::min(best, circle_distance(c, p.x(), p.y()));
+  if (behind_surface(p.x(), p.y())) {
+    best = behind_distance(best);
+  }
   return best;
+}
+
+double LikelihoodField::behind_distance(double d) const {
+  const double tolerance = config_.behind_tolerance;
+  if (d <= tolerance) return d;
+  return std::min(config_.max_distance,
+                  tolerance + (d - tolerance) * config_.sigma_hit / config_.sigma_behind);
 }
 
 double LikelihoodField::likelihood_of_distance(double d) const {
   return hit_norm_ * std::exp(hit_exponent_ * d * d) + rand_density_;
+}
+
+bool LikelihoodField::behind_surface(double x, double y) const {
+  if (space_.free.empty() && space_.solid.empty()) return false;
+  const auto in = [x, y](const MapRect& r) { return r.contains(x, y); };
+  if (!space_.free.empty() && std::none_of(space_.free.begin(), space_.free.end(), in)) return true;
+  if (std::any_of(space_.solid.begin(), space_.solid.end(), in)) return true;
+  return std::any_of(circles_.begin(), circles_.end(), [x, y](const StaticCircle& c) {
+    return std::hypot(x - c.centre.x(), y - c.centre.y()) < c.radius;
+  });
 }
 
 }  // namespace csf::perception

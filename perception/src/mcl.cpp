@@ -94,6 +94,11 @@ void MclConfig::validate() const {
             "in (0, 1]");
   c.require(max_random_share >= 0.0 && max_random_share <= 1.0, "max_random_share",
             max_random_share, "in [0, 1]");
+  c.require(beam_exponent > 0.0 && beam_exponent <= 1.0, "beam_exponent", beam_exponent,
+            "in (0, 1]");
+  c.non_negative("min_range", min_range);
+  c.require(min_beams >= 1, "min_beams", min_beams, ">= 1");
+  c.non_negative("occlusion_range", occlusion_range);
   check_region(c, "region", region);
   if (goals) {
     const bool finite = goals->yellow.allFinite() && goals->blue.allFinite();
@@ -232,42 +237,51 @@ void MonteCarloLocalizer::correct(const model::LaserScan& scan) {
   if (n == 0) return;
   const int step = std::max(1, n / config_.beams);
   const int offset = static_cast<int>(scans_++ % static_cast<std::uint64_t>(step));
-  std::vector<Eigen::Vector2d> ends;
+  // End points in the robot frame, those at least occlusion_range away first: only they enter
+  // the average of Augmented MCL (MclConfig::occlusion_range).
+  std::vector<Eigen::Vector2d> ends, near_ends;
   ends.reserve(static_cast<std::size_t>(config_.beams));
-  for (int i = offset; i < n && static_cast<int>(ends.size()) < config_.beams; i += step) {
+  for (int i = offset; i < n && static_cast<int>(ends.size() + near_ends.size()) < config_.beams;
+       i += step) {
     const double r = scan.ranges[static_cast<std::size_t>(i)];
     if (!(std::isfinite(r) && r > 0.0 && r < scan.max_range)) continue;  // no echo
+    if (r < config_.min_range) continue;  // most likely a robot touching this one
     const double a = scan.angle_min + scan.angle_increment * i;
     const Pose2D end = scan.mount * Pose2D{r * std::cos(a), r * std::sin(a), 0.0};
-    ends.emplace_back(end.x, end.y);
+    (r < config_.occlusion_range ? near_ends : ends).emplace_back(end.x, end.y);
   }
-  if (ends.empty()) return;
+  const std::size_t far = ends.size();
+  ends.insert(ends.end(), near_ends.begin(), near_ends.end());
+  // Too little of the field in view (robots all around): the scan would decide nothing but could
+  // still trigger an injection; odometry carries the cloud until the view clears.
+  if (ends.empty() || static_cast<int>(ends.size()) < config_.min_beams) return;
 
   // log p(z | x) per particle: the beams' log-likelihoods summed; and the prior-weighted average
-  // of each particle's mean beam likelihood, for Augmented MCL.
+  // of each particle's mean likelihood over its far beams, for Augmented MCL.
   const std::size_t count = particles_.size();
   log_likelihood_.resize(count);
   const LikelihoodField& field = *map_;
-  const double beams = static_cast<double>(ends.size());
+  const std::size_t beams = ends.size();
   double w_avg = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const Pose2D& x = particles_[k].pose;
     const double c = std::cos(x.theta), s = std::sin(x.theta);
-    double log_sum = 0.0, sum = 0.0;
-    for (const auto& e : ends) {
-      const double gx = x.x + c * e.x() - s * e.y(), gy = x.y + s * e.x() + c * e.y();
-      const double d = field.distance(gx, gy);
+    double log_sum = 0.0, far_sum = 0.0;
+    for (std::size_t b = 0; b < beams; ++b) {
+      const auto& e = ends[b];
+      const double d = field.distance(x.x + c * e.x() - s * e.y(), x.y + s * e.x() + c * e.y());
       log_sum += field.log_likelihood_of_distance(d);
-      sum += field.tabled_likelihood_of_distance(d);
+      if (b < far) far_sum += field.tabled_likelihood_of_distance(d);
     }
     log_likelihood_[k] = log_sum;
-    w_avg += particles_[k].weight * sum / beams;
+    if (far > 0) w_avg += particles_[k].weight * far_sum / static_cast<double>(far);
   }
 
   // Posterior weights ∝ prior · likelihood (in logs, shifted by the maximum against underflow).
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < count; ++k) {
-    log_likelihood_[k] += std::log(particles_[k].weight);
+    log_likelihood_[k] =
+        config_.beam_exponent * log_likelihood_[k] + std::log(particles_[k].weight);
     best = std::max(best, log_likelihood_[k]);
   }
   double total = 0.0;
@@ -277,14 +291,16 @@ void MonteCarloLocalizer::correct(const model::LaserScan& scan) {
   }
   for (auto& p : particles_) p.weight /= total;
 
-  if (w_slow_ <= 0.0) {
+  if (far == 0) {
+    // No far beam: nothing to judge the fit by, and no random particles (below).
+  } else if (w_slow_ <= 0.0) {
     w_slow_ = w_fast_ = w_avg;
   } else {
     w_slow_ += config_.alpha_slow * (w_avg - w_slow_);
     w_fast_ += config_.alpha_fast * (w_avg - w_fast_);
   }
   double random_share = 0.0;
-  if (config_.alpha_slow > 0.0 && w_slow_ > 0.0) {
+  if (config_.alpha_slow > 0.0 && w_slow_ > 0.0 && far > 0) {
     random_share = std::clamp(1.0 - w_fast_ / (config_.injection_ratio * w_slow_), 0.0,
                               config_.max_random_share);
   }

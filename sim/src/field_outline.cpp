@@ -139,4 +139,9 @@ std::vector<Segment> pole_outline(const Field& field) {
   return {{{x, y}, {-x, y}}, {{x, -y}, {x, y}}, {{-x, -y}, {x, -y}}, {{-x, y}, {-x, -y}}};
 }
 
+std::vector<Rect> reachable_regions(const Field& field) {
+  if (field.boundary == Boundary::poles) return {field.outer_bounds()};
+  return {field.playing_area(), field.goal(End::own).inside, field.goal(End::opponent).inside};
+}
+
 }  // namespace csf::sim

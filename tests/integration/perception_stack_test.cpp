@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <csf/component.hpp>
+#include <csf/error.hpp>
 #include <csf/global_integration/status.hpp>
 #include <csf/model/all.hpp>
 #include <csf/registry.hpp>
@@ -93,6 +94,8 @@ struct Variant {
 struct Errors {
   double position_sum = 0.0, heading_sum = 0.0, position_max = 0.0;
   long samples = 0;
+  long off = 0;  // samples more than 0.25 m off: the robot is lost
+  double off_share() const { return samples ? static_cast<double>(off) / samples : NAN; }
   double mean_position() const { return samples ? position_sum / samples : NAN; }
   double mean_heading_deg() const { return samples ? heading_sum / samples * 180 / kPi : NAN; }
 };
@@ -188,8 +191,12 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
     if (k % 60 == 30) {
       const auto b = world.ball();
       const double a = 0.7 * static_cast<double>(k / 60) + 1.0;
-      world.place_ball(std::clamp(b.x, -3.5, 3.5), std::clamp(b.y, -2.0, 2.0), 1.5 * std::cos(a),
-                       1.5 * std::sin(a));
+      try {
+        world.place_ball(std::clamp(b.x, -3.5, 3.5), std::clamp(b.y, -2.0, 2.0), 1.5 * std::cos(a),
+                         1.5 * std::sin(a));
+      } catch (const csf::Error&) {
+        // The clamped spot is inside a robot: no kick this time.
+      }
     }
     // The players sense the world as it is before this cycle's physics step: that is the
     // pose their estimates are of.
@@ -213,6 +220,7 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
         e->position_sum += dp;
         e->heading_sum += dh;
         e->position_max = std::max(e->position_max, dp);
+        e->off += dp > 0.25;
         ++e->samples;
       }
       const auto& wm = player.blackboard().get<csf::model::WorldModel>();
@@ -283,9 +291,10 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
 }
 
 void print(const char* name, const StackResult& r) {
-  std::printf("[%s] localization: mean %.4f m, %.3f deg, max %.3f m; per robot:", name,
-              r.all_localization.mean_position(), r.all_localization.mean_heading_deg(),
-              r.all_localization.position_max);
+  std::printf(
+      "[%s] localization: mean %.4f m, %.3f deg, max %.3f m, %.1f %% over 0.25 m; per robot:", name,
+      r.all_localization.mean_position(), r.all_localization.mean_heading_deg(),
+      r.all_localization.position_max, 100 * r.all_localization.off_share());
   for (const auto& e : r.localization)
     std::printf(" %.4f m/%.2f deg", e.mean_position(), e.mean_heading_deg());
   std::printf("\n[%s] ball: fused %.3f m; own:", name, r.fused_ball_error);
@@ -338,21 +347,38 @@ TEST(PerceptionStack, PoleFieldLineLocalizationAMinuteOfPlay) {
   EXPECT_LE(r.identity_wrong, r.identity_checks / 20);
 }
 
-// Reported, not yet good: in this crowded closed loop (robots steer by their own estimate and
-// bump into each other) MCL loses robots — measured 0.50 m / 9.7° mean with the goal sightings
-// (1.1 m / 37° without them, one robot on the mirrored pose); one robot tracks at 7 cm. The
-// library tests (tests/perception/mcl_test.cpp) show global localization, recovery to the true
-// pose and the half-poles case working with up to 3 robots in view; making MCL hold in a full
-// match is open work (see the issue note). Asserted: it runs without a failure and at least one
-// robot stays localized within 10 cm, so a regression to "never works" is caught.
+// MCL in the crowded closed loop: robots steer by their own estimate, bump into each other and
+// get pinned at the walls by the opponents. What it took (docs/perception_mcl.md): the map scores
+// end points behind a wall face as unlikely (a robot's face near a wall otherwise fits from a
+// pose inside the wall), echoes closer than 0.4 m are left out, only beams ending 1 m or further
+// judge whether the robot is lost, and the scan likelihood is tempered (exponent 0.5). Measured
+// (seed 7): 1.3 cm / 0.16° mean, 5 cm max; seeds 1–8: 1.0–1.4 cm mean, at most 6 cm (before:
+// 0.50 m mean, robots lost for seconds). The paper's figure for its line matching is about 2 cm.
 TEST(PerceptionStack, WalledFieldMonteCarloLocalizationAMinuteOfPlay) {
   const auto r =
       run_stack({"2001 MCL", csf::sim::Field::rules_2001(), "MonteCarloLocalization"}, 60, 7);
   print("2001 MCL", r);
   EXPECT_EQ(r.failures, 0) << r.first_failure;
-  double best = INFINITY;
-  for (const auto& e : r.localization) best = std::min(best, e.mean_position());
-  EXPECT_LT(best, 0.10);
+  EXPECT_LE(r.all_localization.mean_position(), 0.02);
+  EXPECT_LE(r.all_localization.mean_heading_deg(), 1.0);
+  EXPECT_LE(r.all_localization.position_max, 0.15);
+}
+
+// The case MCL was adopted for (paper III-A: "still be applicable, even if the number of poles
+// will be cut in half"): the 2002 field with every other pole taken away, the map still holding
+// all of them. Line localization by virtual lines needs the pole spacing and is not expected to
+// work here.
+TEST(PerceptionStack, PoleFieldWithHalfThePolesMonteCarloLocalizationAMinuteOfPlay) {
+  auto half = csf::sim::Field::rules_2002();
+  half.remove_every_other_pole();
+  const auto r = run_stack({"2002 half MCL", half, "MonteCarloLocalization"}, 60, 7);
+  print("2002 half MCL", r);
+  EXPECT_EQ(r.failures, 0) << r.first_failure;
+  EXPECT_LE(r.all_localization.mean_position(), 0.05);
+  EXPECT_LE(r.all_localization.mean_heading_deg(), 1.0);
+  // Measured (seed 7): 2.6 cm / 0.24° mean; one robot lost for a moment (3.1 m max, 0.4 % of
+  // the samples over 0.25 m) and found again.
+  EXPECT_LE(r.all_localization.off_share(), 0.02);
 }
 
 }  // namespace

@@ -186,4 +186,25 @@ TEST(FieldOutline, AWalledFieldHasNoPoleOutline) {
   EXPECT_TRUE(csf::sim::pole_outline(Field::rules_2001()).empty());
 }
 
+// The reachable regions' union is Field::inside_bounds, checked on a 5 cm grid over the hall
+// (points on region edges included).
+TEST(FieldOutline, ReachableRegionsAreExactlyInsideBounds) {
+  for (const Field& field : {Field::rules_2001(), Field::rules_2002()}) {
+    const auto regions = csf::sim::reachable_regions(field);
+    EXPECT_EQ(regions.size(), field.boundary == csf::sim::Boundary::walls ? 3u : 1u);
+    const auto hall = field.outer_bounds();
+    int inside = 0;
+    for (double x = hall.x_min - 0.5; x <= hall.x_max + 0.5; x += 0.05) {
+      for (double y = hall.y_min - 0.5; y <= hall.y_max + 0.5; y += 0.05) {
+        const Eigen::Vector2d p(x, y);
+        const bool in_region = std::any_of(regions.begin(), regions.end(),
+                                           [&](const csf::sim::Rect& r) { return r.contains(p); });
+        EXPECT_EQ(in_region, field.inside_bounds(p)) << x << ", " << y;
+        inside += in_region;
+      }
+    }
+    EXPECT_GT(inside, 1000);
+  }
+}
+
 }  // namespace

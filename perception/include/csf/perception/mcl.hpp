@@ -140,6 +140,34 @@ struct MclConfig {
   // The injected share is at most this (assumed 0.25: keeps most of a cloud that is only
   // briefly confused, e.g. by a robot close in front of the laser).
   double max_random_share = 0.25;
+  // Beams shorter than min_range are left out (assumed 0.4 m: the robot's half length and a
+  // little; what is that close is a robot touching this one, or a wall it is pressed against),
+  // and a scan with fewer than min_beams usable beams is skipped (assumed 5). Measured: a robot
+  // nose to nose with an opponent sees its face at 0.2–0.3 m over most of the scan, the injected
+  // random particles include poses with a wall that close, and the estimate jumped 7 m.
+  // The scan's log-likelihood is multiplied by this before it weighs the particles (assumed 0.5:
+  // "tempering", since the beams are not independent — neighbouring beams see the same surface,
+  // and 30 beams carry the information of far fewer). With the full product one scan decides:
+  // when a robot hides much of the view, an injected random pose with a wall where the robot's
+  // face is wins by a factor of e^20 or more in one update and the tracked cloud is resampled
+  // away. Measured in the whole-stack test over seeds 1–8: with 1, 3 of 8 runs lost a robot for
+  // seconds (means 0.10–0.19 m); with 0.5, 1.0–1.4 cm in all 8.
+  double beam_exponent = 0.5;
+  double min_range = 0.4;  // m
+  int min_beams = 5;
+  // Robots close in front of the laser (an assumed design, measured in the whole-stack test,
+  // tests/integration/perception_stack_test.cpp). Their faces take beams the map cannot explain,
+  // which lowers the average likelihood though the robot was not displaced, and random poses
+  // with walls where the faces are then fit better. So the average of Augmented MCL is taken over
+  // the beams ending at least occlusion_range away only (assumed 1 m); with none of those, no
+  // random particles are injected. The particles' weights use every beam. Measured over seeds
+  // 1–8 (four robots steering by MCL among four opponents that end up pinned at the walls):
+  // means 1.0–1.4 cm, max ≤ 6 cm. Averaging every beam (occlusion_range = 0): 3 of 8 runs lost a
+  // robot for seconds, one taken 5.4 m away and "localized" there for 35 s. Averaging each
+  // particle's best-fitting half of the beams instead held in the stack but hid real errors: a
+  // pose 0.8 m off along the 2002 field's periodic poles fitted half the beams and was never
+  // left.
+  double occlusion_range = 1.0;  // m
   // Where the global start spreads the particles.
   MclRegion region;
   // Where random particles are injected; none: region.

@@ -49,6 +49,14 @@ const ParameterBindings<MclConfig> kMcl =
               "random particles when w_fast < ratio · w_slow", {0, 10})
         .real("max_random_share", &MclConfig::max_random_share, "",
               "at most this share of random particles per update", {0, 1})
+        .real("occlusion_range", &MclConfig::occlusion_range, "m",
+              "only beams ending this far away judge whether the robot is lost", {0, 8})
+        .real("beam_exponent", &MclConfig::beam_exponent, "",
+              "tempering: the scan's log-likelihood is scaled by this", {0.01, 1})
+        .real("min_range", &MclConfig::min_range, "m",
+              "beams shorter than this are left out (a robot touching this one)", {0, 8})
+        .integer("min_beams", &MclConfig::min_beams, "a scan with fewer usable beams is skipped",
+                 {1, 10000})
         .real("goal_sigma", &MclConfig::goal_sigma, "rad",
               "added to a goal sighting's bearing σ (blob errors)", {0, 3.2})
         .real("goal_outlier", &MclConfig::goal_outlier, "",
@@ -68,7 +76,12 @@ const ParameterBindings<LikelihoodFieldConfig> kField =
         .real("z_hit", &LikelihoodFieldConfig::z_hit, "",
               "weight of the Gaussian part of the beam model", {0, 1})
         .real("z_rand", &LikelihoodFieldConfig::z_rand, "",
-              "weight of the uniform part (robots, misses)", {0, 1});
+              "weight of the uniform part (robots, misses)", {0, 1})
+        .real("sigma_behind", &LikelihoodFieldConfig::sigma_behind, "m",
+              "σ of an end point behind a wall face or inside a pole (only noise puts it there)",
+              {1e-3, 5})
+        .real("behind_tolerance", &LikelihoodFieldConfig::behind_tolerance, "m",
+              "behind a surface, distances up to this are not scaled (laser noise)", {0, 1});
 
 class MonteCarloLocalization : public Component {
  public:

@@ -37,6 +37,11 @@ namespace csf::sim {
 /// oriented so that the visible (free) side lies to its left, walking from a to b.
 std::vector<Segment> visible_wall_faces(const Field& field);
 
+/// The regions a robot centre can be in, as rectangles whose union is Field::inside_bounds: the
+/// playing area and the inside of each goal (walls), the hall inside its barrier (poles). A laser
+/// beam ends in them or on a surface bounding them.
+std::vector<Rect> reachable_regions(const Field& field);
+
 /// The four boundary lines through the pole centres (2002; empty for walls): side line at +y,
 /// end line at +x, side line at −y, end line at −x. Oriented counter-clockwise (field inside on
 /// the left).
