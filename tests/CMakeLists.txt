@@ -106,6 +106,7 @@ add_executable(perception_tests
   perception/player_extraction_test.cpp
   perception/line_extraction_test.cpp
   perception/line_localization_test.cpp
+  perception/pose_filter_test.cpp
   perception/pole_lines_test.cpp
   perception/mcl_test.cpp
   perception/mcl_global_test.cpp
