@@ -37,6 +37,8 @@ add_subdirectory(kernel)
 add_subdirectory(dsl)
 add_subdirectory(sim)
 add_subdirectory(perception)
+add_subdirectory(fields)
+add_subdirectory(planning)
 add_subdirectory(apps)
 add_subdirectory(plugins)
 

@@ -11,8 +11,11 @@ add_executable(csf
   src/graph_command.cpp
   src/sim_command.cpp
   src/fuse_command.cpp
-  src/fuse_pictures.cpp)
-target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim csf::perception CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+  src/fuse_pictures.cpp
+  src/field_command.cpp)
+target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim csf::perception csf::fields CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+# `csf field render` reads the shipped field definitions unless --definitions says otherwise.
+target_compile_definitions(csf PRIVATE CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions")
 set_target_properties(csf PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

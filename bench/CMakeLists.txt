@@ -18,39 +18,46 @@ target_compile_definitions(kernel_bench PRIVATE
 add_dependencies(kernel_bench bench_plugin)
 set_target_properties(kernel_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-add_executable(dsl_bench dsl_bench.cpp)
-target_link_libraries(dsl_bench PRIVATE csf::dsl benchmark::benchmark_main csf_warnings)
+# csf_add_bench(NAME <name> SOURCES <files...> LIBS <targets...>): a Google Benchmark executable
+# in build/<preset>/bin that `--target bench` runs, writing build/<preset>/bench/<name>.json.
+set(CSF_BENCHES kernel_bench)
+function(csf_add_bench)
+  cmake_parse_arguments(B "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${B_NAME} ${B_SOURCES})
+  target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} benchmark::benchmark_main csf_warnings)
+  set_target_properties(${B_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  set(CSF_BENCHES ${CSF_BENCHES} ${B_NAME} PARENT_SCOPE)
+endfunction()
+
+csf_add_bench(NAME dsl_bench SOURCES dsl_bench.cpp LIBS csf::dsl)
 target_compile_definitions(dsl_bench PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-set_target_properties(dsl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
-add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE csf::sim benchmark::benchmark_main csf_warnings)
-set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
-add_executable(perception_bench perception_bench.cpp)
-target_link_libraries(perception_bench PRIVATE csf::perception benchmark::benchmark_main csf_warnings)
-set_target_properties(perception_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
+csf_add_bench(NAME sim_bench SOURCES sim_bench.cpp LIBS csf::sim)
+csf_add_bench(NAME perception_bench SOURCES perception_bench.cpp LIBS csf::perception)
 # One localization update: line matching with the Kalman filter, and Monte-Carlo localization,
 # on simulated scans.
-add_executable(localization_bench line_localization_bench.cpp mcl_bench.cpp pole_lines_bench.cpp)
-target_link_libraries(localization_bench PRIVATE csf::perception csf::sim benchmark::benchmark_main
-                                                 csf_warnings)
-set_target_properties(localization_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+csf_add_bench(NAME localization_bench
+              SOURCES line_localization_bench.cpp mcl_bench.cpp pole_lines_bench.cpp
+              LIBS csf::perception csf::sim)
+# fields/ geometry queries: free goal intervals and line of sight with 7 robots, rebounds.
+csf_add_bench(NAME fields_geometry_bench SOURCES fields_geometry_bench.cpp LIBS csf_fields_geometry)
+# fields/ potential fields: the preferred poses of the three field-player roles, 4 against 4.
+csf_add_bench(NAME fields_bench SOURCES fields_bench.cpp LIBS csf_fields_potential)
+target_compile_definitions(fields_bench PRIVATE CSF_FIELDS_DATA_DIR="${CSF_FIELDS_DATA_DIR}")
+# planning/: one path query in a crowded scene (7 robots) per planner kind, median and p95.
+csf_add_bench(NAME planning_bench SOURCES planning_bench.cpp LIBS csf::planning csf::sim)
 
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
-# build/<preset>/bench/kernel_bench.json.
+# build/<preset>/bench/<name>.json.
+set(bench_commands)
+foreach(b ${CSF_BENCHES})
+  list(APPEND bench_commands COMMAND ${b} --benchmark_format=json
+                                     --benchmark_out=${CMAKE_BINARY_DIR}/bench/${b}.json)
+endforeach()
 add_custom_target(bench
-  COMMAND kernel_bench --benchmark_format=json
-                       --benchmark_out=${CMAKE_BINARY_DIR}/bench/kernel_bench.json
-  COMMAND dsl_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/dsl_bench.json
-  COMMAND sim_bench --benchmark_format=json --benchmark_out=${CMAKE_BINARY_DIR}/bench/sim_bench.json
-  COMMAND perception_bench --benchmark_format=json
-                           --benchmark_out=${CMAKE_BINARY_DIR}/bench/perception_bench.json
-  COMMAND localization_bench --benchmark_format=json
-                             --benchmark_out=${CMAKE_BINARY_DIR}/bench/localization_bench.json
-  DEPENDS kernel_bench bench_plugin dsl_bench sim_bench perception_bench localization_bench
+  ${bench_commands}
+  DEPENDS ${CSF_BENCHES} bench_plugin
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  COMMENT "Running kernel_bench (results in ${CMAKE_BINARY_DIR}/bench/kernel_bench.json)"
+  COMMENT "Running ${CSF_BENCHES} (results in ${CMAKE_BINARY_DIR}/bench/)"
   USES_TERMINAL
   VERBATIM)
+

@@ -44,4 +44,16 @@ set_target_properties(csf_kernel PROPERTIES
 configure_file(src/build_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/build_paths.hpp @ONLY)
 configure_file(include/csf/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/csf/version.hpp @ONLY)
 target_include_directories(csf_kernel PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
+
+# Reading TOML files into plain data with every problem at file:line:col (include/csf/
+# toml_reader.hpp), for the file formats outside the kernel (scenarios, field definitions,
+# scenes). Static and separate from csf_kernel so that toml++ stays out of the kernel's public
+# API: only code that reads TOML links this and sees toml++.
+add_library(csf_toml_reader STATIC src/toml_reader.cpp)
+add_library(csf::toml_reader ALIAS csf_toml_reader)
+target_compile_features(csf_toml_reader PUBLIC cxx_std_20)
+target_link_libraries(csf_toml_reader
+  PUBLIC csf::kernel tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt csf_warnings)
+set_target_properties(csf_toml_reader PROPERTIES EXPORT_NAME toml_reader)
 add_subdirectory(testing)

@@ -13,6 +13,9 @@ packages=(
   tao-pegtl-dev
   # simulator
   libbox2d-dev
+  # potential fields and their geometry (CGAL), paths (OMPL checked with FCL; OMPL's CMake
+  # config needs boost_filesystem without depending on it)
+  libcgal-dev libompl-dev libfcl-dev libccd-dev libboost-filesystem-dev
   # pictures of the simulated world (PNG and SVG)
   libcairo2-dev
   # tests, property tests, benchmarks, fuzzing (clang with libFuzzer's runtime)

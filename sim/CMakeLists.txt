@@ -27,7 +27,7 @@ target_include_directories(csf_sim PUBLIC
 target_compile_features(csf_sim PUBLIC cxx_std_20)
 target_link_libraries(csf_sim
   PUBLIC csf::kernel
-  PRIVATE box2d::box2d fmt::fmt csf_warnings)
+  PRIVATE box2d::box2d fmt::fmt csf::toml_reader csf_warnings)
 set_target_properties(csf_sim PROPERTIES EXPORT_NAME sim)
 
 # What the simulated sensor plugins see of the simulator: the header csf/sim/sensor_link.hpp

@@ -12,8 +12,9 @@ add_executable(kernel_tests
   kernel/cycle_runner_test.cpp
   kernel/config_test.cpp
   kernel/harness_test.cpp
-  kernel/transport_test.cpp)
-target_link_libraries(kernel_tests PRIVATE csf::kernel csf::testing GTest::gtest_main GTest::gmock csf_warnings)
+  kernel/transport_test.cpp
+  kernel/toml_reader_test.cpp)
+target_link_libraries(kernel_tests PRIVATE csf::kernel csf::toml_reader csf::testing GTest::gtest_main GTest::gmock csf_warnings)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kernel_tests PRIVATE
   CSF_TEST_PLUGIN_DIR="${CSF_TEST_PLUGIN_DIR}"
@@ -43,7 +44,8 @@ gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 
 # The csf command, run as a user runs it.
 add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp
-  apps/fuse_cli_test.cpp)
+  apps/fuse_cli_test.cpp
+  apps/field_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE csf::sim GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
@@ -126,3 +128,8 @@ target_compile_definitions(integration_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF
 add_dependencies(integration_tests csf_sim_sensors csf_localization csf_world_model
                  csf_global_integration)
 gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
+
+# Potential fields and their geometry (fields/), paths (planning/).
+include(fields/geometry.cmake)
+include(fields/potential.cmake)
+add_subdirectory(planning)

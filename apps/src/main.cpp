@@ -6,6 +6,7 @@
 #include "csf/log.hpp"
 #include "csf/plugin_loader.hpp"
 #include "csf/version.hpp"
+#include "field_command.hpp"
 
 namespace {
 
@@ -170,6 +171,26 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
 
+  auto* field_cmd = app.add_subcommand("field", "Work with potential fields (fields/)");
+  field_cmd->require_subcommand(1);
+  csf::app::FieldRenderOptions field_render;
+  auto* field_render_cmd = field_cmd->add_subcommand(
+      "render",
+      "Draw a role's potential field in a scene as a heat map with the players, the ball and "
+      "the preferred pose (like Figs. 9-11 of the paper); print the pose");
+  field_render_cmd->add_option("--scene", field_render.scene, "Scene file (TOML; fields/scenes/)")
+      ->required();
+  field_render_cmd->add_option("--role", field_render.role, "active, strategic or support")
+      ->required();
+  field_render_cmd->add_option("-o,--output", field_render.output, "The PNG to write")->required();
+  field_render_cmd->add_option("--definitions", field_render.definitions,
+                               "Directory with the field definitions <role>.toml (default: the "
+                               "shipped fields/definitions/)");
+  field_render_cmd->add_option("--pixels-per-metre", field_render.pixels_per_metre, "Picture scale")
+      ->check(CLI::Range(10.0, 400.0))
+      ->capture_default_str();
+  field_render_cmd->add_flag("-q,--quiet", field_render.quiet, "Do not print the pose");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -201,6 +222,7 @@ int main(int argc, char** argv) {
   }
   if (fuse_cmd->parsed()) return csf::app::fuse_command(fuse);
   if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
+  if (field_render_cmd->parsed()) return csf::app::field_render_command(field_render);
   if (check_cmd->parsed()) {
     check.format = to_format(check_format);
     return csf::app::config_check_command(check);

@@ -14,20 +14,21 @@
 
 #include <csf/error.hpp>
 #include <csf/suggest.hpp>
+#include <csf/toml_reader.hpp>
 
 #include "csf/sim/scenario.hpp"
 #include "scenario_sections.hpp"
-#include "toml_reader.hpp"
 
 namespace csf::sim {
 namespace {
 
-using detail::Numbers;
-
-class Parser : detail::TomlReader {
+class Parser : TomlReader {
  public:
   Parser(ParsedScenario& out, std::string source)
-      : TomlReader(out.problems, std::move(source)), out_(out) {}
+      // The scenario format's wording predates the shared reader (and matches the messages
+      // this file words itself): "must be a number", "allowed: one of {...}".
+      : TomlReader(out.problems, std::move(source), {.finite_numbers = false, .say_one_of = true}),
+        out_(out) {}
 
   void parse(const toml::table& root) {
     Scenario& s = scenario_;
@@ -35,8 +36,8 @@ class Parser : detail::TomlReader {
     allow(root, "",
           {"description", "duration_s", "field", "robot", "ball", "sensors", "faults", "channel",
            "referee"});
-    if (auto d = value<std::string>(root, "description", "", "a string")) s.description = *d;
-    if (auto d = number_in(root, "duration_s", "", 0.0, 86400.0)) s.duration_s = *d;
+    if (auto d = string(root, "description", "")) s.description = *d;
+    if (auto d = number(root, "duration_s", "", 0.0, 86400.0)) s.duration_s = *d;
     // The field first: the variant replaces the whole Field, overrides go on top of it.
     if (auto* t = table(root, "field")) field(*t);
     if (auto* t = table(root, "ball")) ball(*t);
@@ -85,12 +86,12 @@ class Parser : detail::TomlReader {
         {"centre_circle_radius", &f.centre_circle_radius},
         {"pole_spacing", &f.pole_spacing}};
     for (const auto& [key, target] : sizes) {
-      if (auto v = number_in(t, key, "field.", 0.01, 100.0)) *target = *v;
+      if (auto v = number(t, key, "field.", 0.01, 100.0)) *target = *v;
     }
     removed_poles(t, f);
     Surface& walls = scenario_.world.walls;
-    if (auto v = number_in(t, "wall_restitution", "field.", 0.0, 1.0)) walls.restitution = *v;
-    if (auto v = number_in(t, "wall_friction", "field.", 0.0, 10.0)) walls.friction = *v;
+    if (auto v = number(t, "wall_restitution", "field.", 0.0, 1.0)) walls.restitution = *v;
+    if (auto v = number(t, "wall_friction", "field.", 0.0, 10.0)) walls.friction = *v;
   }
 
   // After the sizes, which decide how many poles there are. Indices are checked against the
@@ -138,7 +139,7 @@ class Parser : detail::TomlReader {
       w.ball_position = {(*p)[0], (*p)[1]};
     if (auto v = tuple(t, "velocity", "ball.", 2, "[vx, vy] (m/s)"))
       w.ball_velocity = {(*v)[0], (*v)[1]};
-    if (auto a = number_in(t, "deceleration", "ball.", 0.0, 10.0)) w.ball.deceleration = *a;
+    if (auto a = number(t, "deceleration", "ball.", 0.0, 10.0)) w.ball.deceleration = *a;
   }
 
   void robots(const toml::table& root) {
@@ -173,7 +174,7 @@ class Parser : detail::TomlReader {
     const int team_index = rc.team == Team::own ? 0 : 1;
     ++counts[team_index];
     rc.name = fmt::format("{}-{}", team_index == 0 ? "own" : "opp", counts[team_index]);
-    if (auto name = value<std::string>(t, "name", where, "a string")) {
+    if (auto name = string(t, "name", where)) {
       if (name->empty()) problem(*t.get("name"), "'robot.name' must not be empty");
       rc.name = *name;
     }
@@ -182,7 +183,7 @@ class Parser : detail::TomlReader {
         problem(t.get("name") ? *t.get("name") : static_cast<const toml::node&>(t),
                 fmt::format("robot name '{}' is used twice", rc.name));
     }
-    if (auto kind = value<std::string>(t, "kind", where, "a string")) {
+    if (auto kind = string(t, "kind", where)) {
       const std::vector<std::string> kinds = {"field", "goalkeeper", "omni"};
       const auto it = std::find(kinds.begin(), kinds.end(), *kind);
       if (it == kinds.end())
@@ -206,8 +207,8 @@ class Parser : detail::TomlReader {
     } else if (t.get("pose") == nullptr) {
       problem(t, fmt::format("robot '{}' needs a 'pose = [x, y, theta_deg]'", rc.name));
     }
-    if (auto v = number_in(t, "max_speed", where, 0.01, 10.0)) rc.limits.max_speed = *v;
-    if (auto v = number_in(t, "max_omega", where, 0.01, 50.0)) rc.limits.max_omega = *v;
+    if (auto v = number(t, "max_speed", where, 0.01, 10.0)) rc.limits.max_speed = *v;
+    if (auto v = number(t, "max_omega", where, 0.01, 50.0)) rc.limits.max_omega = *v;
     for (const auto& r : timed_rows(t, "waypoints", where, "[t_s, x, y]"))
       script.waypoints.push_back({r[0], r[1], r[2]});
     for (const auto& r : timed_rows(t, "velocities", where, "[t_s, v, omega]"))
@@ -282,7 +283,7 @@ class Parser : detail::TomlReader {
       fb.position = {(*p)[0], (*p)[1]};
     else if (t.get("position") == nullptr)
       problem(t, "a false ball needs 'position = [x, y]'");
-    if (auto p = number_in(t, "probability", where, 0.0, 1.0)) fb.probability = *p;
+    if (auto p = number(t, "probability", where, 0.0, 1.0)) fb.probability = *p;
     scenario_.sensors.false_balls.push_back(fb);
   }
 
@@ -301,9 +302,9 @@ class Parser : detail::TomlReader {
 
   void link_figures(const toml::table& t, const std::string& where, double& latency, double& jitter,
                     double& loss) {
-    if (auto v = number_in(t, "latency_ms", where, 0, 60000)) latency = *v;
-    if (auto v = number_in(t, "jitter_ms", where, 0, 60000)) jitter = *v;
-    if (auto v = number_in(t, "loss", where, 0, 1)) loss = *v;
+    if (auto v = number(t, "latency_ms", where, 0, 60000)) latency = *v;
+    if (auto v = number(t, "jitter_ms", where, 0, 60000)) jitter = *v;
+    if (auto v = number(t, "loss", where, 0, 1)) loss = *v;
   }
 
   // [[channel.link]] from = "own-1", to = "own-2", and the figures of that directed link; the
@@ -400,23 +401,10 @@ class Parser : detail::TomlReader {
 
 ParsedScenario parse_scenario_string(std::string_view text, const std::string& source_name) {
   ParsedScenario result;
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    const auto& begin = e.source().begin;
-    result.problems.push_back(
-        {{source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)},
-         fmt::format("TOML syntax error: {}", e.description())});
-    return result;
-  }
-  Parser(result, source_name).parse(root);
-  // In file order, as people read them (the parser visits sections in its own order).
-  std::stable_sort(
-      result.problems.begin(), result.problems.end(),
-      [](const ConfigProblem& a, const ConfigProblem& b) {
-        return std::pair{a.where.line, a.where.column} < std::pair{b.where.line, b.where.column};
-      });
+  const auto root = parse_toml(text, source_name, result.problems);
+  if (!root) return result;
+  Parser(result, source_name).parse(*root);
+  sort_problems(result.problems);
   return result;
 }
 

@@ -10,10 +10,10 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 void read_laser(TomlReader& r, const toml::table& t, LaserConfig& laser) {
   const std::string where = "sensors.laser.";
   r.allow(t, where, {"beams", "fov_deg", "max_range", "range_sigma"});
-  if (auto v = r.integer_in(t, "beams", where, 2, 100000)) laser.beams = static_cast<int>(*v);
-  if (auto v = r.number_in(t, "fov_deg", where, 0.001, 360.0)) laser.fov = *v * kDegree;
-  if (auto v = r.number_in(t, "max_range", where, 0.01, 1000.0)) laser.max_range = *v;
-  if (auto v = r.number_in(t, "range_sigma", where, 0.0, 10.0)) laser.range_sigma = *v;
+  if (auto v = r.integer(t, "beams", where, 2, 100000)) laser.beams = static_cast<int>(*v);
+  if (auto v = r.number(t, "fov_deg", where, 0.001, 360.0)) laser.fov = *v * kDegree;
+  if (auto v = r.number(t, "max_range", where, 0.01, 1000.0)) laser.max_range = *v;
+  if (auto v = r.number(t, "range_sigma", where, 0.0, 10.0)) laser.range_sigma = *v;
 }
 
 void read_ball(TomlReader& r, const toml::table& t, BallSensorConfig& ball) {
@@ -21,26 +21,24 @@ void read_ball(TomlReader& r, const toml::table& t, BallSensorConfig& ball) {
   r.allow(t, where,
           {"fov_deg", "max_range", "heading_sigma_deg", "range_variance_base",
            "range_variance_per_m", "range_variance_per_m2", "miss_probability"});
-  if (auto v = r.number_in(t, "fov_deg", where, 0.001, 360.0)) ball.fov = *v * kDegree;
-  if (auto v = r.number_in(t, "max_range", where, 0.01, 1000.0)) ball.max_range = *v;
-  if (auto v = r.number_in(t, "heading_sigma_deg", where, 0.0, 180.0))
+  if (auto v = r.number(t, "fov_deg", where, 0.001, 360.0)) ball.fov = *v * kDegree;
+  if (auto v = r.number(t, "max_range", where, 0.01, 1000.0)) ball.max_range = *v;
+  if (auto v = r.number(t, "heading_sigma_deg", where, 0.0, 180.0))
     ball.heading_sigma = *v * kDegree;
-  if (auto v = r.number_in(t, "range_variance_base", where, 0.0, 100.0))
-    ball.range_variance_base = *v;
-  if (auto v = r.number_in(t, "range_variance_per_m", where, 0.0, 100.0))
+  if (auto v = r.number(t, "range_variance_base", where, 0.0, 100.0)) ball.range_variance_base = *v;
+  if (auto v = r.number(t, "range_variance_per_m", where, 0.0, 100.0))
     ball.range_variance_per_m = *v;
-  if (auto v = r.number_in(t, "range_variance_per_m2", where, 0.0, 100.0))
+  if (auto v = r.number(t, "range_variance_per_m2", where, 0.0, 100.0))
     ball.range_variance_per_m2 = *v;
-  if (auto v = r.number_in(t, "miss_probability", where, 0.0, 1.0)) ball.miss_probability = *v;
+  if (auto v = r.number(t, "miss_probability", where, 0.0, 1.0)) ball.miss_probability = *v;
 }
 
 void read_odometry(TomlReader& r, const toml::table& t, OdometryConfig& odometry) {
   const std::string where = "sensors.odometry.";
   r.allow(t, where, {"translation_sigma", "rotation_sigma", "heading_drift", "start_at_origin"});
-  if (auto v = r.number_in(t, "translation_sigma", where, 0.0, 10.0))
-    odometry.translation_sigma = *v;
-  if (auto v = r.number_in(t, "rotation_sigma", where, 0.0, 10.0)) odometry.rotation_sigma = *v;
-  if (auto v = r.number_in(t, "heading_drift", where, -10.0, 10.0)) odometry.heading_drift = *v;
+  if (auto v = r.number(t, "translation_sigma", where, 0.0, 10.0)) odometry.translation_sigma = *v;
+  if (auto v = r.number(t, "rotation_sigma", where, 0.0, 10.0)) odometry.rotation_sigma = *v;
+  if (auto v = r.number(t, "heading_drift", where, -10.0, 10.0)) odometry.heading_drift = *v;
   if (auto v = r.value<bool>(t, "start_at_origin", where, "true or false"))
     odometry.start_at_origin = *v;
 }
@@ -50,9 +48,9 @@ void read_odometry(TomlReader& r, const toml::table& t, OdometryConfig& odometry
 void read_goals(TomlReader& r, const toml::table& t, GoalSensorConfig& goals) {
   const std::string where = "sensors.goals.";
   r.allow(t, where, {"heading_sigma_deg", "miss_probability"});
-  if (auto v = r.number_in(t, "heading_sigma_deg", where, 0.0, 180.0))
+  if (auto v = r.number(t, "heading_sigma_deg", where, 0.0, 180.0))
     goals.heading_sigma = *v * kDegree;
-  if (auto v = r.number_in(t, "miss_probability", where, 0.0, 1.0)) goals.miss_probability = *v;
+  if (auto v = r.number(t, "miss_probability", where, 0.0, 1.0)) goals.miss_probability = *v;
 }
 
 }  // namespace
@@ -89,9 +87,9 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
       {"dropped_ball_clearance", &c.dropped_ball_clearance},
       {"ball_out_inset", &c.ball_out_inset}};
   for (const auto& [key, target] : numbers) {
-    if (auto v = r.number_in(t, key, where, -kBig, kBig)) *target = *v;
+    if (auto v = r.number(t, key, where, -kBig, kBig)) *target = *v;
   }
-  if (auto v = r.integer_in(t, "halves", where, 1, 10)) c.halves = static_cast<int>(*v);
+  if (auto v = r.integer(t, "halves", where, 1, 10)) c.halves = static_cast<int>(*v);
   if (auto v = r.choice(t, "penalty_areas", where, {"both", "own_only"}))
     c.penalty_areas = static_cast<RefereeConfig::PenaltyAreas>(*v);
   if (auto v = r.choice(t, "consequence", where, {"record", "remove_from_area"}))

@@ -1,12 +1,13 @@
 #pragma once
 // Sections of a scenario file that map one to one onto a configuration struct of the simulator,
-// read with the shared TomlReader. Internal to csf_sim.
+// read with the shared csf::TomlReader. Internal to csf_sim.
 #include <toml++/toml.h>
+
+#include <csf/toml_reader.hpp>
 
 #include "csf/sim/referee.hpp"
 #include "csf/sim/scenario.hpp"
 #include "csf/sim/sensors.hpp"
-#include "toml_reader.hpp"
 
 namespace csf::sim::detail {
 

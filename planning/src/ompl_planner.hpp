@@ -1,0 +1,22 @@
+#pragma once
+// The sampling search: one OMPL query in R² with a hard time budget, its path shortened and
+// smoothed by OMPL's simplifier. Internal to csf_planning: OMPL's types stay in ompl_planner.cpp.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+
+#include "collision_checker.hpp"
+#include "csf/planning/planner.hpp"
+
+namespace csf::planning::detail {
+
+/// A path from `start` to `goal` found within `budget_s`, or nothing. Every segment of the
+/// result is free for `checker`. Search gets most of the budget, simplification the rest.
+std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block& bounds,
+                                    const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                    PlannerKind kind, double budget_s);
+
+/// See csf::planning::seed_sampling.
+bool seed_ompl(std::uint32_t seed);
+
+}  // namespace csf::planning::detail
