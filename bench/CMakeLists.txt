@@ -46,6 +46,9 @@ target_compile_definitions(fields_bench PRIVATE CSF_FIELDS_DATA_DIR="${CSF_FIELD
 # planning/: one path query in a crowded scene (7 robots) per planner kind, median and p95.
 csf_add_bench(NAME planning_bench SOURCES planning_bench.cpp LIBS csf::planning csf::sim)
 
+# plugins/strategy/: one role-negotiation round for four players, and one eq. 16 utility.
+csf_add_bench(NAME strategy_bench SOURCES strategy_bench.cpp LIBS csf_strategy_logic)
+
 # `cmake --build --preset release --target bench`: runs every benchmark, JSON to stdout and to
 # build/<preset>/bench/<name>.json.
 set(bench_commands)
@@ -60,4 +63,3 @@ add_custom_target(bench
   COMMENT "Running ${CSF_BENCHES} (results in ${CMAKE_BINARY_DIR}/bench/)"
   USES_TERMINAL
   VERBATIM)
-

@@ -30,6 +30,7 @@ struct TeamHost::Hosted {
   // Components whose failure makes their output untrustworthy for the host.
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
+  std::set<std::string> role_outbox_providers;
 };
 
 namespace {
@@ -49,12 +50,14 @@ struct Declared {
   std::set<RepresentationId> provided;
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
+  std::set<std::string> role_outbox_providers;
 };
 
 Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
   Declared out;
   const RepresentationId motion = representation_id<model::MotionCommand>();
   const RepresentationId outbox = representation_id<model::TeamOutbox>();
+  const RepresentationId role_outbox = representation_id<model::RoleOutbox>();
   for (const auto* list : {&setup.components, &setup.skills}) {
     for (const auto& c : *list) {
       const ComponentType* type = registry.find(c.type);
@@ -64,6 +67,7 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
         out.provided.insert(r.id);
         if (r.id == motion) out.motion_providers.insert(type->spec.name());
         if (r.id == outbox) out.outbox_providers.insert(type->spec.name());
+        if (r.id == role_outbox) out.role_outbox_providers.insert(type->spec.name());
       }
     }
   }
@@ -89,6 +93,27 @@ bool failed(const CycleReport& report, const std::set<std::string>& components) 
 
 void host_failure(PlayerCycle& cycle, std::string message) {
   cycle.report.failures.push_back({TeamHost::kHostComponent, std::move(message)});
+}
+
+// Sends an outbox's messages unless its provider failed this cycle (its half-written messages are
+// not trusted), and empties it. `H` is TeamHost::Hosted (deduced: the type is private).
+template <class Outbox, class H>
+void publish_messages(H& h, const std::set<std::string>& providers, PlayerCycle& cycle,
+                      TimePoint now) {
+  Blackboard& board = h.player->blackboard();
+  if (!board.has(representation_id<Outbox>())) return;
+  auto& outbox = board.get<Outbox>();
+  if (!failed(cycle.report, providers)) {
+    for (auto& message : outbox.messages) {
+      try {
+        h.endpoint->send(std::move(message), now);
+        ++cycle.sent;
+      } catch (const std::exception& e) {
+        host_failure(cycle, fmt::format("a team message was not sent: {}", e.what()));
+      }
+    }
+  }
+  outbox.messages.clear();  // sent once; the provider fills it afresh
 }
 
 }  // namespace
@@ -168,6 +193,7 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   if (robot >= 0) hosted->sensors.emplace(*sensors_, robot);
   hosted->motion_providers = d.motion_providers;
   hosted->outbox_providers = d.outbox_providers;
+  hosted->role_outbox_providers = d.role_outbox_providers;
   Hosted* target = hosted.get();
   transport_->subscribe(address,
                         [target](const model::TeamMessage& m) { target->arrived.push_back(m); });
@@ -235,21 +261,9 @@ HostCycle TeamHost::step() {
 }
 
 void TeamHost::publish_outbox(Hosted& h, PlayerCycle& cycle, TimePoint now) {
-  Blackboard& board = h.player->blackboard();
-  const RepresentationId id = representation_id<model::TeamOutbox>();
-  if (!board.has(id)) return;
-  auto& outbox = board.get<model::TeamOutbox>();
-  if (!failed(cycle.report, h.outbox_providers)) {
-    for (auto& message : outbox.messages) {
-      try {
-        h.endpoint->send(std::move(message), now);
-        ++cycle.sent;
-      } catch (const std::exception& e) {
-        host_failure(cycle, fmt::format("a team message was not sent: {}", e.what()));
-      }
-    }
-  }
-  outbox.messages.clear();  // sent once; the provider fills it afresh
+  // The observation reporter's outbox first, then role negotiation's: both are sent alike.
+  publish_messages<model::TeamOutbox>(h, h.outbox_providers, cycle, now);
+  publish_messages<model::RoleOutbox>(h, h.role_outbox_providers, cycle, now);
 }
 
 void TeamHost::apply_command(Hosted& h, PlayerCycle& cycle) {

@@ -10,8 +10,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "apps/run_command.hpp"
+#include <csf/abi.hpp>
+
 #include <string>
+#include "apps/run_command.hpp"
 
 namespace {
 
@@ -26,7 +28,8 @@ TEST(Cli, VersionPrintsVersionAbiAndCompilerTag) {
   const auto r = run("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("csf 0."), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("kernel ABI 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(fmt::format("kernel ABI {}\n", CSF_ABI_VERSION)), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("compiler tag "), std::string::npos) << r.out;
 }
 
@@ -58,7 +61,7 @@ TEST(Cli, PluginsJsonHasEveryField) {
   const auto& plugin = j["plugins"][0];
   EXPECT_EQ(plugin["name"], "good_plugin");
   EXPECT_EQ(plugin["version"], "1.2.3");
-  EXPECT_EQ(plugin["abi_version"], 1);
+  EXPECT_EQ(plugin["abi_version"], CSF_ABI_VERSION);
   ASSERT_EQ(plugin["components"].size(), 2u);
   const auto& source = plugin["components"][0];
   EXPECT_EQ(source["name"], "PoseSource");

@@ -120,6 +120,29 @@ class Announcer final : public csf::Component {
   }
 };
 
+// Publishes one role announcement every cycle through the role outbox, and fails when told to.
+class RoleAnnouncer final : public csf::Component {
+ public:
+  static ComponentSpec describe() {
+    return ComponentSpec("RoleAnnouncer", ComponentKind::other)
+        .parameter(csf::ParameterSpec::integer("fail_from", -1, "cycle from which it throws"))
+        .provides<csf::model::RoleOutbox>();
+  }
+  void configure(const csf::Parameters& p) override { fail_from_ = p.integer("fail_from"); }
+  void tick(Context& ctx) override {
+    csf::model::TeamMessage m;
+    m.role = csf::model::RoleAnnouncement{};
+    m.role->state.role = csf::model::Role::support;
+    ctx.write<csf::model::RoleOutbox>().messages.push_back(m);
+    if (fail_from_ >= 0 && static_cast<std::int64_t>(ctx.cycle()) >= fail_from_) {
+      throw std::runtime_error("role announcer failed");
+    }
+  }
+
+ private:
+  std::int64_t fail_from_ = -1;
+};
+
 // Counts what arrives in the inbox each cycle.
 class InboxCounter final : public csf::Component {
  public:
@@ -223,6 +246,7 @@ class TeamHostTest : public ::testing::Test {
     registry.add_builtin<LinkedOdometry>();
     registry.add_builtin<ConstantDrive>();
     registry.add_builtin<Announcer>();
+    registry.add_builtin<RoleAnnouncer>();
     registry.add_builtin<InboxCounter>();
     registry.add_builtin<Thrower>();
     registry.add_builtin<FailingDrive>();
@@ -320,6 +344,25 @@ TEST_F(TeamHostTest, MessagesArriveInAnotherPlayersInboxAfterTheChannelLatency) 
     EXPECT_EQ(log.cycle_received[i], i + 2);
   }
   EXPECT_EQ(bus.statistics({0, 1}, {0, 2}).delivered, 3u);
+}
+
+TEST_F(TeamHostTest, RoleOutboxMessagesAreSentAfterTheTeamOutboxOnesAndNotWhenItsProviderFails) {
+  host.add_robot_player(0, {0, 1},
+                        setup("talker", {component("Announcer"),
+                                         component("RoleAnnouncer", {{"fail_from", 3, {}}})}));
+  auto& listener = host.add_robot_player(1, {0, 2}, setup("listener", {component("InboxCounter")}));
+  std::vector<std::size_t> sent;
+  for (int k = 0; k < 6; ++k) sent.push_back(host.step().players[0].sent);
+  // Both outboxes each cycle; from cycle 3 the role announcer throws, so only its half-written
+  // outbox is held back and the observation outbox still goes out.
+  EXPECT_EQ(sent, (std::vector<std::size_t>{2, 2, 2, 1, 1, 1}));
+  const auto& log = listener.blackboard().get<InboxLog>();
+  // Cycles 0..2 arrive in cycles 2..4 (150 ms latency): two per cycle, the team outbox first.
+  EXPECT_EQ(log.per_cycle, (std::vector<std::size_t>{0, 0, 2, 2, 2, 1}));
+  for (std::size_t i = 0; i + 1 < log.headers.size(); i += 2) {
+    EXPECT_EQ(log.headers[i].sequence + 1, log.headers[i + 1].sequence);
+  }
+  EXPECT_EQ(bus.statistics({0, 1}, {0, 2}).sent, 9u);
 }
 
 TEST_F(TeamHostTest, TheOffFieldPlayerReceivesTheRobotPlayersMessages) {

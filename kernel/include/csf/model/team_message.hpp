@@ -32,6 +32,10 @@ struct Observations {
 /// Role negotiation (paper section IV-B): this player's role and utilities.
 struct RoleAnnouncement {
   RoleState state;
+  // The sender's own negotiation says another role is better for it: a teammate may take the
+  // sender's current role although the sender still holds it (paper IV-B, "the pursuing player
+  // signals that it actually wants to change its role").
+  bool wants_change = false;
 };
 
 /// The fused world model, sent back to the players.
@@ -54,6 +58,11 @@ struct TeamInbox {
 struct TeamOutbox {
   std::vector<TeamMessage> messages;  // headers are stamped when sent
 };
+/// A second outbox, for role negotiation (docs/strategy.md): every representation has one
+/// provider, and TeamOutbox is the observation reporter's. The host sends both the same way.
+struct RoleOutbox {
+  std::vector<TeamMessage> messages;  // headers are stamped when sent
+};
 
 }  // namespace csf::model
 
@@ -61,3 +70,4 @@ CSF_REPRESENTATION(csf::model::TeamMessage, "csf.model.TeamMessage");
 CSF_REPRESENTATION(csf::model::GlobalModel, "csf.model.GlobalModel");
 CSF_REPRESENTATION(csf::model::TeamInbox, "csf.model.TeamInbox");
 CSF_REPRESENTATION(csf::model::TeamOutbox, "csf.model.TeamOutbox");
+CSF_REPRESENTATION(csf::model::RoleOutbox, "csf.model.RoleOutbox");
