@@ -126,7 +126,7 @@ target_link_libraries(integration_tests PRIVATE csf::sim csf::global_integration
                                                 csf_warnings)
 target_compile_definitions(integration_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}")
 add_dependencies(integration_tests csf_sim_sensors csf_localization csf_world_model
-                 csf_global_integration)
+                 csf_global_integration csf_strategy)
 gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
 
 # Potential fields and their geometry (fields/), paths (planning/).

@@ -11,6 +11,7 @@
 //  - and that no component ever fails.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -89,6 +90,7 @@ struct Variant {
   const char* name;
   csf::sim::Field field;
   const char* localization;  // component
+  bool strategy = false;     // also run the strategy plugin (roles of section IV-B)
 };
 
 struct Errors {
@@ -111,6 +113,7 @@ struct StackResult {
   long identity_checks = 0, identity_wrong = 0;
   long failures = 0;
   std::string first_failure;
+  long role_cycles = 0, roles_unique = 0, keeper_kept = 0;  // with the strategy plugin
 };
 
 const std::vector<Pose2D> kStarts = {
@@ -165,6 +168,12 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
         ComponentConfig{"ObservationReporter", {}},
         ComponentConfig{"Patrol", {integer("route", i)}},
     };
+    if (variant.strategy) {
+      const auto player = integer("player", i + 1);
+      setup.components.push_back(ComponentConfig{"CompetenceFallback", {player}});
+      setup.components.push_back(ComponentConfig{"RoleUtilities", {player}});
+      setup.components.push_back(ComponentConfig{"RoleNegotiation", {}});
+    }
     host.add_robot_player(i, {0, static_cast<csf::model::PlayerId>(i + 1)}, setup);
   }
   PlayerSetup integration;
@@ -256,6 +265,23 @@ StackResult run_stack(const Variant& variant, double seconds, std::uint64_t seed
           }
         }
       }
+    }
+    // Roles (strategy variant): the field players' roles distinct, the keeper's never changed.
+    if (variant.strategy) {
+      std::vector<csf::model::Role> roles;
+      for (int i = 0; i < 4; ++i) {
+        roles.push_back(host.player({0, static_cast<csf::model::PlayerId>(i + 1)})
+                            .blackboard()
+                            .get<csf::model::RoleState>()
+                            .role);
+      }
+      ++result.role_cycles;
+      result.keeper_kept += roles[0] == csf::model::Role::goalkeeper;
+      const bool distinct = roles[1] != roles[2] && roles[2] != roles[3] && roles[1] != roles[3];
+      const bool assigned = std::none_of(roles.begin() + 1, roles.end(), [](auto r) {
+        return r == csf::model::Role::none || r == csf::model::Role::goalkeeper;
+      });
+      result.roles_unique += distinct && assigned;
     }
     // The fused ball is judged while someone sees the ball (in this cycle or the last two: the
     // global model integrates the observations a cycle late); a ball nobody has seen for a while
@@ -379,6 +405,22 @@ TEST(PerceptionStack, PoleFieldWithHalfThePolesMonteCarloLocalizationAMinuteOfPl
   // Measured (seed 7): 2.6 cm / 0.24° mean; one robot lost for a moment (3.1 m max, 0.4 % of
   // the samples over 0.25 m) and found again.
   EXPECT_LE(r.all_localization.off_share(), 0.02);
+}
+
+// The strategy plugin on top of the whole stack (RoleUtilities from the local world model,
+// RoleNegotiation through the simulated channel's RoleOutbox, CompetenceFallback watching the
+// global model): the schedule composes with the perception plugins, player 1 stays goalkeeper
+// and the three field players hold distinct roles. (The roles do not steer here: Patrol drives.)
+TEST(PerceptionStack, RolesAreNegotiatedOnTopOfTheWholeStack) {
+  Variant variant{"2001 lines + roles", csf::sim::Field::rules_2001(), "LineLocalization"};
+  variant.strategy = true;
+  const auto r = run_stack(variant, 30, 7);
+  print("2001 lines + roles", r);
+  std::printf("[2001 lines + roles] roles distinct in %ld of %ld cycles\n", r.roles_unique,
+              r.role_cycles);
+  EXPECT_EQ(r.failures, 0) << r.first_failure;
+  EXPECT_EQ(r.keeper_kept, r.role_cycles);
+  EXPECT_GE(r.roles_unique, r.role_cycles * 95 / 100);
 }
 
 }  // namespace
