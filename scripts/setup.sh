@@ -14,8 +14,10 @@ packages=(
   # simulator
   libbox2d-dev
   # potential fields and their geometry (CGAL), paths (OMPL checked with FCL; OMPL's CMake
-  # config needs boost_filesystem without depending on it)
-  libcgal-dev libompl-dev libfcl-dev libccd-dev libboost-filesystem-dev
+  # config links boost_serialization, boost_filesystem and boost_system without depending on
+  # their -dev packages)
+  libcgal-dev libompl-dev libfcl-dev libccd-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # pictures of the simulated world (PNG and SVG)
   libcairo2-dev
   # tests, property tests, benchmarks, fuzzing (clang with libFuzzer's runtime)
