@@ -115,14 +115,12 @@ void read_root(TomlReader& r, const toml::table& root, FieldDefinition& d) {
 
 ParsedDefinition parse_definition_string(std::string_view text, const std::string& source_name) {
   ParsedDefinition result;
-  auto root = parse_toml(text, source_name, result.problems);
-  if (!root) return result;
-  FieldDefinition definition;
-  definition.source = source_name;
-  TomlReader reader(result.problems, source_name);
-  read_root(reader, *root, definition);
-  sort_problems(result.problems);
-  if (result.ok()) result.definition = std::move(definition);
+  result.definition = read_toml_document<FieldDefinition>(
+      text, source_name, result.problems,
+      [&](TomlReader& reader, const toml::table& root, FieldDefinition& definition) {
+        definition.source = source_name;
+        read_root(reader, root, definition);
+      });
   return result;
 }
 

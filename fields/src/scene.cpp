@@ -131,14 +131,12 @@ Situation Scene::situation_of(std::size_t player) const {
 
 ParsedScene parse_scene_string(std::string_view text, const std::string& source_name) {
   ParsedScene result;
-  auto root = parse_toml(text, source_name, result.problems);
-  if (!root) return result;
-  Scene scene;
-  scene.source = source_name;
-  TomlReader reader(result.problems, source_name);
-  read_scene(reader, *root, scene);
-  sort_problems(result.problems);
-  if (result.ok()) result.scene = std::move(scene);
+  result.scene =
+      read_toml_document<Scene>(text, source_name, result.problems,
+                                [&](TomlReader& reader, const toml::table& root, Scene& scene) {
+                                  scene.source = source_name;
+                                  read_scene(reader, root, scene);
+                                });
   return result;
 }
 

@@ -120,4 +120,19 @@ std::string read_text_file(const std::filesystem::path& file);
 /// Problems in file order, as people read them (parsers visit tables in their own order).
 void sort_problems(std::vector<ConfigProblem>& problems);
 
+/// A whole document into a T: parses `text`, calls read(reader, root, value) on a default T, and
+/// sorts the problems; the value only if there were none.
+template <class T, class Read>
+std::optional<T> read_toml_document(std::string_view text, const std::string& source_name,
+                                    std::vector<ConfigProblem>& problems, Read&& read) {
+  const auto root = parse_toml(text, source_name, problems);
+  if (!root) return std::nullopt;
+  T value{};
+  TomlReader reader(problems, source_name);
+  read(reader, *root, value);
+  sort_problems(problems);
+  if (!problems.empty()) return std::nullopt;
+  return value;
+}
+
 }  // namespace csf
