@@ -28,21 +28,6 @@ inline csf::sim::WorldConfig field_2002() {
   return c;
 }
 
-// A noise-free laser, ball and goal sensor, no misses, no drift.
-inline csf::sim::SensorConfig exact() {
-  csf::sim::SensorConfig s;
-  s.laser.range_sigma = 0.0;
-  s.ball.heading_sigma = 0.0;
-  s.ball.range_variance_per_m = 0.0;
-  s.ball.miss_probability = 0.0;
-  s.odometry.translation_sigma = 0.0;
-  s.odometry.rotation_sigma = 0.0;
-  s.odometry.heading_drift = 0.0;
-  s.goals.heading_sigma = 0.0;
-  s.goals.miss_probability = 0.0;
-  return s;
-}
-
 inline std::size_t middle(const csf::model::LaserScan& scan) {
   return scan.ranges.size() / 2;
 }

@@ -17,7 +17,6 @@ namespace {
 using csf::sim::SensorConfig;
 using csf::sim::SensorSuite;
 using csf::sim::World;
-using sensor_test::exact;
 using sensor_test::field_2001;
 using sensor_test::kNow;
 using sensor_test::kPi;
@@ -29,7 +28,7 @@ TEST(SensorBall, ReportsHeadingAndRangeFromTheRobotCentre) {
   World world(field_2001());
   world.add_robot(robot_at("a", -2.0, -1.0, 0.3));
   world.place_ball(0.0, 0.0);
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.mounts = {{0.15, 0.0, 0.0}};  // the camera ahead of the centre
   SensorSuite suite(world, s, 1);
   const auto p = suite.ball(0, kNow);
@@ -102,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(SensorModels, SensorBallVariance,
 TEST(SensorBall, NotSeenOutOfViewOutOfRangeOrBehindARobot) {
   World world(field_2001());
   world.add_robot(robot_at("a", -4.0, 0.0, 0.0));
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   auto seen_at = [&](double x, double y) {
     world.place_ball(x, y);
     return suite.ball(0, kNow).seen;
@@ -144,7 +143,7 @@ TEST(SensorBall, FalseBallOnlyForTheConfiguredRobotAtTheConfiguredSpot) {
   world.add_robot(robot_at("a", -2.0, 0.0, 0.0));
   world.add_robot(robot_at("b", 0.0, -1.5, kPi / 2));  // looks at (0, 1) on the centre line
   world.place_ball(1.0, -1.5);                         // beside b: out of its view
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.false_balls.push_back({.robot = 1, .position = {0.0, 1.0}, .probability = 0.4});
   SensorSuite suite(world, s, 9);
   constexpr int kCalls = 5000;

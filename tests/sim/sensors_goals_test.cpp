@@ -21,7 +21,6 @@ using csf::sim::SensorConfig;
 using csf::sim::SensorSuite;
 using csf::sim::World;
 using csf::sim::WorldConfig;
-using sensor_test::exact;
 using sensor_test::field_2001;
 using sensor_test::kNow;
 using sensor_test::kPi;
@@ -40,7 +39,7 @@ const csf::model::GoalSighting* sighting(const GoalPercept& p, GoalColour colour
 TEST(SensorGoals, ReportsTheGoalInViewWithItsColourAndBearingFromTheRobotCentre) {
   World world(field_2001());
   world.add_robot(robot_at("a", -2.0, -1.0, 0.3));
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.mounts = {{0.15, 0.0, 0.0}};  // the camera ahead of the centre
   SensorSuite suite(world, s, 1);
   const GoalPercept p = suite.goals(0, kNow);
@@ -64,7 +63,7 @@ TEST(SensorGoals, ColoursFollowTheField) {
   c.field.opponent_goal_colour = csf::sim::GoalColour::yellow;
   World world(c);
   world.add_robot(robot_at("a", -2.0, 0.0, 0.0));
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   const GoalPercept p = suite.goals(0, kNow);
   ASSERT_EQ(p.goals.size(), 1u);
   EXPECT_EQ(p.goals[0].colour, GoalColour::yellow);
@@ -73,7 +72,7 @@ TEST(SensorGoals, ColoursFollowTheField) {
 TEST(SensorGoals, BothGoalsWithAWideFieldOfView) {
   World world(field_2001());
   world.add_robot(robot_at("a", 0.0, 1.0, -kPi / 2));  // on the half-way line, facing −y
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.ball.fov = 1.2 * kPi;  // the goals lie at ±(π/2 − atan(1/4.5)) ≈ ±78° off the heading
   SensorSuite suite(world, s, 1);
   const GoalPercept p = suite.goals(0, kNow);
@@ -108,7 +107,7 @@ TEST(SensorGoals, BearingNoiseIsGaussianWithTheConfiguredSigma) {
 TEST(SensorGoals, MissesAsOftenAsConfigured) {
   World world(field_2001());
   world.add_robot(robot_at("a", -2.0, 0.0, 0.0));
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.goals.miss_probability = 0.3;
   SensorSuite suite(world, s, 4);
   constexpr int kDraws = 4000;
@@ -123,7 +122,7 @@ TEST(SensorGoals, FieldOfViewEdgeIsJudgedAtTheMount) {
   world.add_robot(robot_at("a", -2.0, 0.0, 0.0));  // the blue goal's centre dead ahead, 6.5 m
   const double half = kPi / 4;                     // the default 90° camera
   auto seen_with_mount = [&](const Pose2D& mount) {
-    SensorConfig s = exact();
+    SensorConfig s = SensorConfig::noise_free();
     s.mounts = {mount};
     SensorSuite suite(world, s, 1);
     return sighting(suite.goals(0, kNow), GoalColour::blue) != nullptr;
@@ -145,14 +144,14 @@ TEST(SensorGoals, NotOccludedByRobots) {
   World world(field_2001());
   world.add_robot(robot_at("a", -2.0, 0.0, 0.0));
   world.add_robot(robot_at("b", -1.0, 0.0, 0.0));  // right in the line of sight
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   EXPECT_NE(sighting(suite.goals(0, kNow), GoalColour::blue), nullptr);
 }
 
 TEST(SensorGoals, GoalkeeperMountSeesTheGoalAtItsLeft) {
   World world(field_2001());
   world.add_robot(robot_at("keeper", -2.0, 0.0, -kPi / 2));  // facing −y: +x is to its left
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.mounts = {csf::sim::kGoalkeeperMount};
   SensorSuite suite(world, s, 1);
   const GoalPercept p = suite.goals(0, kNow);

@@ -23,7 +23,6 @@ using csf::sim::SensorSuite;
 using csf::sim::World;
 using csf::sim::WorldConfig;
 using sensor_test::beam_angle;
-using sensor_test::exact;
 using sensor_test::field_2001;
 using sensor_test::field_2002;
 using sensor_test::kNow;
@@ -102,7 +101,7 @@ TEST(SensorLaser, FillsTheScanAsConfigured) {
 TEST(SensorLaser, SeesTheWallAtTheTrueDistance) {
   World world(field_2001());
   world.add_robot(robot_at("a", 1.0, 0.0, kPi / 2));  // facing the +y side wall, 2.5 m away
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   const auto scan = suite.laser(0, kNow);
   EXPECT_FLOAT_EQ(scan.ranges[middle(scan)], 2.5f);
   // Every beam within 45° of the heading hits the same wall at 2.5 / cos(angle).
@@ -135,7 +134,7 @@ TEST(SensorLaser, NeverSeesTheBall) {
   World world(field_2001());
   world.add_robot(robot_at("a", 1.0, 0.0, kPi / 2));
   world.place_ball(1.0, 1.2);  // right in front, between the robot and the wall
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   const auto scan = suite.laser(0, kNow);
   EXPECT_FLOAT_EQ(scan.ranges[middle(scan)], 2.5f);
 }
@@ -144,7 +143,7 @@ TEST(SensorLaser, SeesAnotherRobotsBody) {
   World world(field_2001());
   world.add_robot(robot_at("a", 1.0, 0.0, kPi / 2));
   world.add_robot(robot_at("b", 1.0, 1.5, 0.0));  // 0.45 long along x, 0.42 wide along y
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   EXPECT_FLOAT_EQ(suite.laser(0, kNow).ranges[180], static_cast<float>(1.5 - 0.21));
   world.place_robot(1, {1.0, 1.5, kPi / 2});  // now its back faces us
   EXPECT_FLOAT_EQ(suite.laser(0, kNow).ranges[180], static_cast<float>(1.5 - 0.225));
@@ -155,7 +154,7 @@ TEST(SensorLaser, SeesAnotherRobotsBody) {
 TEST(SensorLaser, BeamsBeyondMaxRangeReturnNoEcho) {
   World world(field_2001());
   world.add_robot(robot_at("a", 1.0, 0.0, kPi / 2));
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.laser.max_range = 2.0;  // the nearest wall is 2.5 m away
   SensorSuite suite(world, s, 1);
   for (float r : suite.laser(0, kNow).ranges) EXPECT_EQ(r, 0.0f);
@@ -172,7 +171,7 @@ TEST(SensorLaser, BeamsBeyondMaxRangeReturnNoEcho) {
 TEST(SensorLaser, SeesThePolesOfThe2002Field) {
   World world(field_2002());
   world.add_robot(robot_at("a", 0.3, 1.5, kPi / 2));  // facing the +y line of poles
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   const auto scan = suite.laser(0, kNow);
   const Pose2D origin = world.robot(0).pose;
   int checked = 0;
@@ -212,7 +211,7 @@ TEST(SensorLaser, MatchesABruteForceRayCastOnBothFields) {
       config.robots.push_back(rc);
     }
     World world(config);
-    SensorConfig s = exact();
+    SensorConfig s = SensorConfig::noise_free();
     s.laser.max_range = 20.0;
     s.mounts = {{0.1, 0.05, 0.3}, csf::sim::kGoalkeeperMount};
     SensorSuite suite(world, s, 3);
@@ -238,7 +237,7 @@ TEST(SensorLaser, MatchesABruteForceRayCastOnBothFields) {
 TEST(SensorLaser, AFullCircleScanSeesAllAround) {
   World world(field_2001());
   world.add_robot(robot_at("a", 1.0, 0.0, 0.0));
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.laser.fov = 2 * kPi;
   s.laser.max_range = 20.0;
   s.laser.beams = 721;
@@ -254,7 +253,7 @@ TEST(SensorLaser, AFullCircleScanSeesAllAround) {
 TEST(SensorMount, GoalkeeperSeesSideways) {
   World world(field_2001());
   world.add_robot(robot_at("keeper", -4.0, 0.0, 0.0));  // facing the field, parallel to the line
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.mounts = {csf::sim::kGoalkeeperMount};
   SensorSuite suite(world, s, 1);
   EXPECT_DOUBLE_EQ(suite.mount(0).theta, kPi / 2);

@@ -17,7 +17,6 @@ using csf::model::Pose2D;
 using csf::sim::SensorConfig;
 using csf::sim::SensorSuite;
 using csf::sim::World;
-using sensor_test::exact;
 using sensor_test::field_2001;
 using sensor_test::kNow;
 using sim_test::robot_at;
@@ -31,8 +30,8 @@ void drive(World& world, int cycle) {
 TEST(SensorOdometry, WithoutNoiseItIsTheTrueMotion) {
   World world(field_2001());
   world.add_robot(robot_at("a", -1.0, 0.5, 0.4));
-  SensorSuite suite(world, exact(), 1);
-  SensorConfig at_origin = exact();
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
+  SensorConfig at_origin = SensorConfig::noise_free();
   at_origin.odometry.start_at_origin = true;
   SensorSuite origin_suite(world, at_origin, 1);
   const Pose2D start = world.robot(0).pose;
@@ -61,7 +60,7 @@ TEST(SensorOdometry, WithoutNoiseItIsTheTrueMotion) {
 TEST(SensorOdometry, CallsLessOftenIntegrateTheSameMotion) {
   World world(field_2001());
   world.add_robot(robot_at("a", -1.0, 0.5, 0.4));
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   for (int cycle = 0; cycle < 30; ++cycle) {
     drive(world, cycle);
     if (cycle % 3 == 2) (void)suite.odometry(0, kNow);
@@ -74,7 +73,7 @@ TEST(SensorOdometry, CallsLessOftenIntegrateTheSameMotion) {
 TEST(SensorOdometry, HeadingDriftsAtTheConfiguredRate) {
   World world(field_2001());
   world.add_robot(robot_at("a", -1.0, 0.5, 0.4));
-  SensorConfig s = exact();
+  SensorConfig s = SensorConfig::noise_free();
   s.odometry.heading_drift = 0.01;
   SensorSuite suite(world, s, 1);
   for (int cycle = 0; cycle < 100; ++cycle) {
@@ -116,7 +115,7 @@ TEST(SensorOdometry, WithNoiseItDriftsButStaysClose) {
 TEST(SensorOdometry, ARobotAddedLaterStartsAtItsFirstQuery) {
   World world(field_2001());
   world.add_robot(robot_at("a", -1.0, 0.5, 0.4));
-  SensorSuite suite(world, exact(), 1);
+  SensorSuite suite(world, SensorConfig::noise_free(), 1);
   const int b = world.add_robot(robot_at("b", 2.0, -1.0, -0.5));
   world.step_cycle();
   const auto o = suite.odometry(b, kNow);

@@ -49,20 +49,6 @@ WorldConfig two_robots() {
   return config;
 }
 
-SensorConfig noise_free() {
-  SensorConfig s;
-  s.laser.range_sigma = 0.0;
-  s.ball.heading_sigma = 0.0;
-  s.ball.range_variance_per_m = 0.0;
-  s.ball.miss_probability = 0.0;
-  s.odometry.translation_sigma = 0.0;
-  s.odometry.rotation_sigma = 0.0;
-  s.odometry.heading_drift = 0.0;
-  s.goals.heading_sigma = 0.0;
-  s.goals.miss_probability = 0.0;
-  return s;
-}
-
 TEST(SimSensorsPlugin, DeclaresFourSensorsReadingTheSimulatedRobot) {
   EXPECT_EQ(plugin().plugin().name, "csf_sim_sensors");
   const std::pair<const char*, csf::RepresentationId> expected[] = {
@@ -134,7 +120,7 @@ TEST(SimBallSensor, SeesTheBallAheadWithTheSuitesNoise) {
 
 TEST(SimBallSensor, ReportsNotSeenForABallBehindTheRobot) {
   World world(two_robots());
-  SensorSuite suite(world, noise_free(), 9);
+  SensorSuite suite(world, SensorConfig::noise_free(), 9);
   SuiteSensorSource behind(suite, 1);  // robot 1 faces +x, the ball is 2.2 m behind it
   ComponentHarness ball(plugin().registry(), "SimBallSensor");
   ball.put(SimulatedRobot{&behind, 1});
@@ -179,7 +165,7 @@ TEST(SimGoalSensor, TellsTheEndsApartByColour) {
   WorldConfig config = two_robots();
   config.robots[0].pose = {-2.0, 0.0, 0.0};  // facing +x, the opponent (blue) goal
   World world(config);
-  SensorSuite suite(world, noise_free(), 2);
+  SensorSuite suite(world, SensorConfig::noise_free(), 2);
   SuiteSensorSource source(suite, 0);
   ComponentHarness goals(plugin().registry(), "SimGoalSensor");
   goals.put(SimulatedRobot{&source, 0});
@@ -202,7 +188,7 @@ TEST(SimGoalSensor, TellsTheEndsApartByColour) {
 
 TEST(SimOdometry, FollowsADrivenRobot) {
   World world(two_robots());
-  SensorSuite suite(world, noise_free(), 3);
+  SensorSuite suite(world, SensorConfig::noise_free(), 3);
   SuiteSensorSource source(suite, 0);
   ComponentHarness odometry(plugin().registry(), "SimOdometry");
   world.set_command(0, {.v = 0.4, .omega = 0.3});

@@ -113,6 +113,22 @@ struct SensorConfig {
   std::vector<csf::model::Pose2D> mounts;
   csf::model::Pose2D default_mount;  // the centre, facing forward (assumed)
   std::vector<FalseBall> false_balls;
+
+  /// Every sensor exact: no range, heading or odometry noise, no misses, no drift (scripted
+  /// tests of plugins and of the sensor models).
+  static SensorConfig noise_free() {
+    SensorConfig s;
+    s.laser.range_sigma = 0.0;
+    s.ball.heading_sigma = 0.0;
+    s.ball.range_variance_per_m = 0.0;
+    s.ball.miss_probability = 0.0;
+    s.odometry.translation_sigma = 0.0;
+    s.odometry.rotation_sigma = 0.0;
+    s.odometry.heading_drift = 0.0;
+    s.goals.heading_sigma = 0.0;
+    s.goals.miss_probability = 0.0;
+    return s;
+  }
 };
 
 /// The sensor kinds, one independent noise stream each per robot.
