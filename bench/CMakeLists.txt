@@ -37,7 +37,7 @@ csf_add_bench(NAME perception_bench SOURCES perception_bench.cpp LIBS csf::perce
 # on simulated scans.
 csf_add_bench(NAME localization_bench
               SOURCES line_localization_bench.cpp mcl_bench.cpp pole_lines_bench.cpp
-              LIBS csf::perception csf::sim)
+              LIBS csf::perception csf::sim csf::localization_maps)
 # fields/ geometry queries: free goal intervals and line of sight with 7 robots, rebounds.
 csf_add_bench(NAME fields_geometry_bench SOURCES fields_geometry_bench.cpp LIBS csf_fields_geometry)
 # fields/ potential fields: the preferred poses of the three field-player roles, 4 against 4.

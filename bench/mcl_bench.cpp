@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include <csf/localization/field_maps.hpp>
 #include <csf/perception/mcl.hpp>
 #include <csf/sim/field.hpp>
 #include <csf/sim/field_outline.hpp>
@@ -26,12 +27,9 @@ csf::sim::Field field_of(int variant) {
   return variant == 2001 ? csf::sim::Field::rules_2001() : csf::sim::Field::rules_2002();
 }
 
+// As the MonteCarloLocalization plugin builds it (reachable space and wall blocks included).
 std::shared_ptr<const LikelihoodField> map_of(const csf::sim::Field& field) {
-  std::vector<StaticSegment> segments;
-  for (const auto& s : csf::sim::visible_wall_faces(field)) segments.push_back({s.a, s.b});
-  std::vector<StaticCircle> circles;
-  for (const auto& p : field.all_poles()) circles.push_back({p.centre, p.radius});
-  return std::make_shared<const LikelihoodField>(segments, circles);
+  return csf::localization::likelihood_map(field);
 }
 
 // 100 cycles of odometry and scans of a robot circling in the own half.

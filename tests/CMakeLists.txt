@@ -114,7 +114,7 @@ add_executable(perception_tests
   perception/mcl_global_test.cpp
   perception/mcl_goals_test.cpp
   perception/mcl_robustness_test.cpp)
-target_link_libraries(perception_tests PRIVATE csf::perception csf::sim GTest::gtest_main GTest::gmock
+target_link_libraries(perception_tests PRIVATE csf::perception csf::sim csf::localization_maps GTest::gtest_main GTest::gmock
                                                nlohmann_json::nlohmann_json csf_warnings)
 target_include_directories(perception_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(perception_tests DISCOVERY_MODE PRE_TEST)

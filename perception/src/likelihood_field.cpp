@@ -153,13 +153,44 @@ LikelihoodField::LikelihoodField(const std::vector<StaticSegment>& segments,
   }
 
   if (!space_.free.empty() || !space_.solid.empty()) {
-    for (int j = 0; j < rows_; ++j) {
-      float* row = distances_.data() + static_cast<std::size_t>(j) * columns_;
-      for (int i = 0; i < columns_; ++i) {
-        if (behind_surface(x0_ + res * i, y0_ + res * j)) {
-          row[i] = static_cast<float>(behind_distance(row[i]));
+    // Which nodes lie behind a surface (behind_surface() for every node, but each solid region
+    // and circle visits only the nodes of its own box: the 2002 hall has dozens of poles).
+    const auto cols = static_cast<std::size_t>(columns_);
+    std::vector<char> behind(distances_.size(), 0);
+    if (!space_.free.empty()) {
+      for (int j = 0; j < rows_; ++j) {
+        for (int i = 0; i < columns_; ++i) {
+          const double x = x0_ + res * i, y = y0_ + res * j;
+          behind[static_cast<std::size_t>(j) * cols + static_cast<std::size_t>(i)] =
+              std::none_of(space_.free.begin(), space_.free.end(),
+                           [x, y](const MapRect& r) { return r.contains(x, y); });
         }
       }
+    }
+    const auto mark = [&](const Box& b, const auto& inside) {
+      const int i0 = std::max(0, static_cast<int>(std::floor((b.x_min - x0_) / res)));
+      const int i1 = std::min(columns_ - 1, static_cast<int>(std::ceil((b.x_max - x0_) / res)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((b.y_min - y0_) / res)));
+      const int j1 = std::min(rows_ - 1, static_cast<int>(std::ceil((b.y_max - y0_) / res)));
+      for (int j = j0; j <= j1; ++j) {
+        for (int i = i0; i <= i1; ++i) {
+          if (inside(x0_ + res * i, y0_ + res * j)) {
+            behind[static_cast<std::size_t>(j) * cols + static_cast<std::size_t>(i)] = 1;
+          }
+        }
+      }
+    };
+    for (const auto& r : space_.solid) {
+      mark({r.x_min, r.y_min, r.x_max, r.y_max},
+           [&r](double x, double y) { return r.contains(x, y); });
+    }
+    for (const auto& c : circles_) {
+      mark(box_of(c), [&c](double x, double y) {
+        return std::hypot(x - c.centre.x(), y - c.centre.y()) < c.radius;
+      });
+    }
+    for (std::size_t k = 0; k < distances_.size(); ++k) {
+      if (behind[k]) distances_[k] = static_cast<float>(behind_distance(distances_[k]));
     }
   }
 

@@ -239,8 +239,11 @@ void MonteCarloLocalizer::correct(const model::LaserScan& scan) {
   const int offset = static_cast<int>(scans_++ % static_cast<std::uint64_t>(step));
   // End points in the robot frame, those at least occlusion_range away first: only they enter
   // the average of Augmented MCL (MclConfig::occlusion_range).
-  std::vector<Eigen::Vector2d> ends, near_ends;
-  ends.reserve(static_cast<std::size_t>(config_.beams));
+  // Member buffers: this runs every cycle, no allocation once they have grown.
+  std::vector<Eigen::Vector2d>& ends = ends_;
+  std::vector<Eigen::Vector2d>& near_ends = near_ends_;
+  ends.clear();
+  near_ends.clear();
   for (int i = offset; i < n && static_cast<int>(ends.size() + near_ends.size()) < config_.beams;
        i += step) {
     const double r = scan.ranges[static_cast<std::size_t>(i)];

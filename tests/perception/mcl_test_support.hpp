@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <csf/error.hpp>
+#include <csf/localization/field_maps.hpp>
 #include <csf/sim/field.hpp>
 #include <csf/sim/field_outline.hpp>
 #include <csf/sim/sensors.hpp>
@@ -49,30 +50,11 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
 
 // ---------------------------------------------------------------------------------------------
-// The map: the wall faces a robot can see (csf::sim::visible_wall_faces: the hidden back faces
-// of the 20 cm walls would make a pose 20 cm off fit as well, a beam on an inner face landing on
-// the outer one) and every pole the rules place (all_poles: a map made before poles were taken
-// away still has them).
-
-inline std::vector<StaticSegment> segments_of(const csf::sim::Field& field) {
-  std::vector<StaticSegment> out;
-  for (const auto& s : csf::sim::visible_wall_faces(field)) out.push_back({s.a, s.b});
-  return out;
-}
-
-// As the MonteCarloLocalization plugin builds it: with the reachable space and the wall blocks,
-// so that behind a wall face is scored as unlikely.
+// The map, as the MonteCarloLocalization plugin builds it (csf/localization/field_maps.hpp): the
+// wall faces a robot can see, every pole the rules place, the reachable space and the wall
+// blocks.
 inline std::shared_ptr<const LikelihoodField> map_of(const csf::sim::Field& field) {
-  std::vector<StaticCircle> circles;
-  for (const auto& p : field.all_poles()) circles.push_back({p.centre, p.radius});
-  csf::perception::MapSpace space;
-  const auto rect = [](const csf::sim::Rect& r) {
-    return csf::perception::MapRect{r.x_min, r.y_min, r.x_max, r.y_max};
-  };
-  for (const auto& r : csf::sim::reachable_regions(field)) space.free.push_back(rect(r));
-  for (const auto& r : field.wall_blocks()) space.solid.push_back(rect(r));
-  return std::make_shared<const LikelihoodField>(
-      segments_of(field), circles, csf::perception::LikelihoodFieldConfig{}, std::move(space));
+  return csf::localization::likelihood_map(field);
 }
 
 inline MclRegion region_of(const csf::sim::Rect& r) {

@@ -270,6 +270,7 @@ class MonteCarloLocalizer {
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
   std::vector<double> log_likelihood_;
+  std::vector<Eigen::Vector2d> ends_, near_ends_;  // correct(): beam end points, far and near
   std::optional<model::Pose2D> last_odometry_;
   TimePoint stamp_{};
   std::optional<model::SelfLocalization> estimate_;  // of the last correct(), before resampling

@@ -1,4 +1,4 @@
-#include "field_maps.hpp"
+#include "csf/localization/field_maps.hpp"
 
 #include <csf/sim/field_outline.hpp>
 

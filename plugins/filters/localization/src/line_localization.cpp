@@ -18,7 +18,7 @@
 #include <csf/perception/pole_lines.hpp>
 #include <csf/plugin.hpp>
 
-#include "field_maps.hpp"
+#include "csf/localization/field_maps.hpp"
 
 namespace csf::localization {
 namespace {

@@ -21,7 +21,7 @@
 #include <csf/perception/mcl.hpp>
 #include <csf/plugin.hpp>
 
-#include "field_maps.hpp"
+#include "csf/localization/field_maps.hpp"
 
 namespace csf::localization {
 namespace {
