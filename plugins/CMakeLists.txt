@@ -2,3 +2,4 @@
 add_subdirectory(sensors)
 add_subdirectory(filters)
 add_subdirectory(strategy)
+add_subdirectory(skills)

@@ -20,6 +20,9 @@ const bool registered = [] {
   (void)csf::representation_id<TeamMessage>();
   (void)csf::representation_id<TeamInbox>();
   (void)csf::representation_id<TeamOutbox>();
+  (void)csf::representation_id<RoleOutbox>();
+  (void)csf::representation_id<PathOutbox>();
+  (void)csf::representation_id<TeamPaths>();
   return true;
 }();
 

@@ -6,7 +6,8 @@ add_library(csf_strategy_logic STATIC
   src/utility.cpp
   src/negotiation.cpp
   src/negotiator.cpp
-  src/competence.cpp)
+  src/competence.cpp
+  src/path_book.cpp)
 add_library(csf::strategy_logic ALIAS csf_strategy_logic)
 target_include_directories(csf_strategy_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csf_strategy_logic
@@ -21,6 +22,7 @@ csf_add_plugin(NAME csf_strategy
     src/fallback_component.cpp
     src/role_utilities_component.cpp
     src/role_negotiation_component.cpp
+    src/path_sharing_component.cpp
   LINK csf_strategy_logic csf::fields)
 target_compile_definitions(csf_strategy PRIVATE
   CSF_STRATEGY_DATA_DIR="${CSF_STRATEGY_DATA_DIR}"
@@ -33,7 +35,8 @@ if(CSF_BUILD_TESTS)
   add_executable(csf_strategy_logic_test
     test/utility_test.cpp
     test/negotiation_test.cpp
-    test/competence_test.cpp)
+    test/competence_test.cpp
+    test/path_book_test.cpp)
   target_link_libraries(csf_strategy_logic_test PRIVATE csf_strategy_logic GTest::gtest_main
                                                         csf_warnings)
   target_compile_definitions(csf_strategy_logic_test PRIVATE

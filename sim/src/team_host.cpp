@@ -31,6 +31,7 @@ struct TeamHost::Hosted {
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
   std::set<std::string> role_outbox_providers;
+  std::set<std::string> path_outbox_providers;
 };
 
 namespace {
@@ -51,6 +52,7 @@ struct Declared {
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
   std::set<std::string> role_outbox_providers;
+  std::set<std::string> path_outbox_providers;
 };
 
 Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
@@ -58,6 +60,7 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
   const RepresentationId motion = representation_id<model::MotionCommand>();
   const RepresentationId outbox = representation_id<model::TeamOutbox>();
   const RepresentationId role_outbox = representation_id<model::RoleOutbox>();
+  const RepresentationId path_outbox = representation_id<model::PathOutbox>();
   for (const auto* list : {&setup.components, &setup.skills}) {
     for (const auto& c : *list) {
       const ComponentType* type = registry.find(c.type);
@@ -68,6 +71,7 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
         if (r.id == motion) out.motion_providers.insert(type->spec.name());
         if (r.id == outbox) out.outbox_providers.insert(type->spec.name());
         if (r.id == role_outbox) out.role_outbox_providers.insert(type->spec.name());
+        if (r.id == path_outbox) out.path_outbox_providers.insert(type->spec.name());
       }
     }
   }
@@ -194,6 +198,7 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   hosted->motion_providers = d.motion_providers;
   hosted->outbox_providers = d.outbox_providers;
   hosted->role_outbox_providers = d.role_outbox_providers;
+  hosted->path_outbox_providers = d.path_outbox_providers;
   Hosted* target = hosted.get();
   transport_->subscribe(address,
                         [target](const model::TeamMessage& m) { target->arrived.push_back(m); });
@@ -261,9 +266,11 @@ HostCycle TeamHost::step() {
 }
 
 void TeamHost::publish_outbox(Hosted& h, PlayerCycle& cycle, TimePoint now) {
-  // The observation reporter's outbox first, then role negotiation's: both are sent alike.
+  // The observation reporter's outbox first, then role negotiation's, then the path-following
+  // skill's: all are sent alike.
   publish_messages<model::TeamOutbox>(h, h.outbox_providers, cycle, now);
   publish_messages<model::RoleOutbox>(h, h.role_outbox_providers, cycle, now);
+  publish_messages<model::PathOutbox>(h, h.path_outbox_providers, cycle, now);
 }
 
 void TeamHost::apply_command(Hosted& h, PlayerCycle& cycle) {

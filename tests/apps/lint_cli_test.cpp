@@ -84,7 +84,7 @@ TEST_F(LintCli, PluginsCheckSkillsAndTheirParameters) {
   const auto bad = write("skills.ebn", R"(network n {
   proposition p;
   goal g { condition: p; }
-  module A { skill: GoToPos; effect: p 0.5; }
+  module A { skill: GoToPoze; effect: p 0.5; }
   module B { skill: GoToPose; effect: p 0.5; params { k_roh = 1.0; max_speed = 90 deg; k_rho = 50.0; allow_reverse = 1; } }
 }
 )");
@@ -94,7 +94,7 @@ TEST_F(LintCli, PluginsCheckSkillsAndTheirParameters) {
   std::vector<std::string> messages;
   for (const auto& d : j) messages.push_back(d["code"].get<std::string>() + " " + d["message"].get<std::string>());
   EXPECT_EQ(messages, (std::vector<std::string>{
-                          "E007 unknown skill 'GoToPos'; did you mean 'GoToPose'?",
+                          "E007 unknown skill 'GoToPoze'; did you mean 'GoToPose'?",
                           "E007 skill 'GoToPose' has no parameter 'k_roh'; did you mean 'k_rho'?",
                           "E007 parameter 'max_speed' of skill 'GoToPose' is a speed (m/s), not a number with a unit",
                           "E004 GoToPose: parameter 'k_rho' = 50 is out of range; allowed: [0.01, 10] 1/s",

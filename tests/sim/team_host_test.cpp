@@ -120,6 +120,20 @@ class Announcer final : public csf::Component {
   }
 };
 
+// Announces a two-point path every cycle through the path outbox (as a path-following skill).
+class PathAnnouncer final : public csf::Component {
+ public:
+  static ComponentSpec describe() {
+    return ComponentSpec("PathAnnouncer", ComponentKind::other)
+        .provides<csf::model::PathOutbox>();
+  }
+  void tick(Context& ctx) override {
+    csf::model::TeamMessage m;
+    m.path = csf::model::PathAnnouncement{csf::model::Role::active, {{0.0, 0.0}, {1.0, 0.5}}, 0.9};
+    ctx.write<csf::model::PathOutbox>().messages.push_back(m);
+  }
+};
+
 // Publishes one role announcement every cycle through the role outbox, and fails when told to.
 class RoleAnnouncer final : public csf::Component {
  public:
@@ -247,6 +261,7 @@ class TeamHostTest : public ::testing::Test {
     registry.add_builtin<ConstantDrive>();
     registry.add_builtin<Announcer>();
     registry.add_builtin<RoleAnnouncer>();
+    registry.add_builtin<PathAnnouncer>();
     registry.add_builtin<InboxCounter>();
     registry.add_builtin<Thrower>();
     registry.add_builtin<FailingDrive>();
@@ -363,6 +378,19 @@ TEST_F(TeamHostTest, RoleOutboxMessagesAreSentAfterTheTeamOutboxOnesAndNotWhenIt
     EXPECT_EQ(log.headers[i].sequence + 1, log.headers[i + 1].sequence);
   }
   EXPECT_EQ(bus.statistics({0, 1}, {0, 2}).sent, 9u);
+}
+
+TEST_F(TeamHostTest, PathOutboxMessagesAreSentLikeTheOthersAndArriveWithTheirPath) {
+  host.add_robot_player(0, {0, 1}, setup("driver", {component("PathAnnouncer")}));
+  auto& listener = host.add_robot_player(1, {0, 2}, setup("listener", {component("InboxCounter")}));
+  std::vector<std::size_t> sent;
+  for (int k = 0; k < 4; ++k) sent.push_back(host.step().players[0].sent);
+  EXPECT_EQ(sent, (std::vector<std::size_t>{1, 1, 1, 1}));
+  EXPECT_EQ(listener.blackboard().get<InboxLog>().per_cycle,
+            (std::vector<std::size_t>{0, 0, 1, 1}));
+  EXPECT_TRUE(listener.blackboard().get<csf::model::TeamInbox>().messages.at(0).path.has_value());
+  // The host emptied the outbox after sending it.
+  EXPECT_TRUE(host.player({0, 1}).blackboard().get<csf::model::PathOutbox>().messages.empty());
 }
 
 TEST_F(TeamHostTest, TheOffFieldPlayerReceivesTheRobotPlayersMessages) {

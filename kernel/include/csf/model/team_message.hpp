@@ -1,6 +1,7 @@
 #pragma once
 // Messages between teammates and the global sensor integration. Every message carries team,
 // sender, sequence number and send time (stamped by the transport endpoint).
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -38,6 +39,14 @@ struct RoleAnnouncement {
   bool wants_change = false;
 };
 
+/// Prioritized path coordination (paper IV-C): where the sender is going. Sent every cycle
+/// while a path-following skill runs; a teammate that hears nothing for a while forgets it.
+struct PathAnnouncement {
+  Role role = Role::none;                  // decides the priority (active > strategic > support)
+  std::vector<Eigen::Vector2d> waypoints;  // field frame, m; the first is the sender's position
+  double speed = 0.0;                      // m/s it means to move along the path at
+};
+
 /// The fused world model, sent back to the players.
 struct GlobalModel {
   std::optional<TrackedObject> ball;
@@ -49,6 +58,7 @@ struct TeamMessage {
   std::optional<Observations> observations;
   std::optional<RoleAnnouncement> role;
   std::optional<GlobalModel> global;
+  std::optional<PathAnnouncement> path;
 };
 
 /// Messages received since the last cycle (written by the host), and to be sent (read by it).
@@ -64,6 +74,23 @@ struct RoleOutbox {
   std::vector<TeamMessage> messages;  // headers are stamped when sent
 };
 
+/// A third outbox, for the current path (written by a path-following skill; a skill output, so
+/// it is empty in every cycle no such skill runs). The host sends it like the others.
+struct PathOutbox {
+  std::vector<TeamMessage> messages;  // headers are stamped when sent
+};
+
+/// The teammates' current paths as this player last heard them (provided by csf_strategy's
+/// PathSharing from the team inbox; docs/strategy.md).
+struct TeammatePath {
+  PlayerId player = 0;
+  TimePoint sent{};  // the sender's time stamp of the announcement
+  PathAnnouncement path;
+};
+struct TeamPaths {
+  std::vector<TeammatePath> paths;  // one per teammate heard recently, by player number
+};
+
 }  // namespace csf::model
 
 CSF_REPRESENTATION(csf::model::TeamMessage, "csf.model.TeamMessage");
@@ -71,3 +98,5 @@ CSF_REPRESENTATION(csf::model::GlobalModel, "csf.model.GlobalModel");
 CSF_REPRESENTATION(csf::model::TeamInbox, "csf.model.TeamInbox");
 CSF_REPRESENTATION(csf::model::TeamOutbox, "csf.model.TeamOutbox");
 CSF_REPRESENTATION(csf::model::RoleOutbox, "csf.model.RoleOutbox");
+CSF_REPRESENTATION(csf::model::PathOutbox, "csf.model.PathOutbox");
+CSF_REPRESENTATION(csf::model::TeamPaths, "csf.model.TeamPaths");

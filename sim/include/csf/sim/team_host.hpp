@@ -21,8 +21,9 @@
 //   2. write each robot player's csf.sim.SimulatedRobot (its robot's sensors);
 //   3. run every player's cycle (Player::run_cycle(now, period)), in the order they were added;
 //   4. publish each player's csf.model.TeamOutbox, then its csf.model.RoleOutbox (role
-//      negotiation's messages), through its TeamEndpoint (which stamps team, sender, sequence
-//      number and `now`), then empty both outboxes;
+//      negotiation's messages), then its csf.model.PathOutbox (the path-following skill's),
+//      through its TeamEndpoint (which stamps team, sender, sequence number and `now`), then
+//      empty the outboxes;
 //   5. give each robot player's csf.model.MotionCommand to the world (World::set_command);
 //   6. advance the world by one control period (World::step_cycle).
 // So sensors see the world at `now`, and a command computed in cycle k moves the robot in cycle
