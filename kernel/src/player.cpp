@@ -13,6 +13,7 @@ namespace csf {
 
 struct Player::Unit {
   ComponentInstance instance;
+  std::string name;                // the instance's (ComponentConfig::instance_name())
   std::optional<Context> context;  // bound once the blackboard has every slot
   const ComponentSpec& spec() const { return instance.type->spec; }
 };
@@ -52,8 +53,9 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
         throw Error(ErrorCode::config_invalid,
                     fmt::format("'{}' is a skill; list it under skills, not components", c.type));
       }
-      units_.push_back(Unit{std::move(instance), std::nullopt});
+      units_.push_back(Unit{std::move(instance), c.instance_name(), std::nullopt});
     }
+    std::set<std::string> skill_instances;
     for (const auto& c : setup.skills) {
       ComponentInstance instance = registry.instantiate(c.type, c.parameters);
       if (instance.type->spec.kind() != ComponentKind::skill) {
@@ -61,14 +63,19 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
                     fmt::format("'{}' is a {} component, not a skill; list it under components",
                                 c.type, to_string(instance.type->spec.kind())));
       }
-      skills_.push_back(Unit{std::move(instance), std::nullopt});
+      if (!skill_instances.insert(c.instance_name()).second) {
+        throw Error(ErrorCode::config_invalid,
+                    fmt::format("two skills are named '{}'; give each instance its own name",
+                                c.instance_name()));
+      }
+      skills_.push_back(Unit{std::move(instance), c.instance_name(), std::nullopt});
     }
 
     // The schedule: every component, plus the skill stage as one node that requires the
     // selection and what any skill requires, and provides what any skill provides.
     std::vector<ScheduleNode> nodes;
     for (const auto& u : units_) {
-      ScheduleNode node{u.spec().name(), u.spec().kind(), {}, {}};
+      ScheduleNode node{u.name, u.spec().kind(), {}, {}};
       for (const auto& r : u.spec().required()) node.required.push_back(r.id);
       for (const auto& r : u.spec().provided()) node.provided.push_back(r.id);
       nodes.push_back(std::move(node));
@@ -119,19 +126,19 @@ Player::~Player() = default;
 std::vector<std::string> Player::schedule() const {
   std::vector<std::string> names;
   for (std::size_t i : order_)
-    names.push_back(i < units_.size() ? units_[i].spec().name() : kSkillStage);
+    names.push_back(i < units_.size() ? units_[i].name : kSkillStage);
   return names;
 }
 
 std::vector<std::string> Player::skill_names() const {
   std::vector<std::string> names;
-  for (const auto& s : skills_) names.push_back(s.spec().name());
+  for (const auto& s : skills_) names.push_back(s.name);
   return names;
 }
 
 const std::string& Player::active_skill() const {
   static const std::string none;
-  return active_skill_ == kNone ? none : skills_[active_skill_].spec().name();
+  return active_skill_ == kNone ? none : skills_[active_skill_].name;
 }
 
 CycleReport Player::run_cycle(TimePoint now, Duration period) {
@@ -145,7 +152,7 @@ CycleReport Player::run_cycle(TimePoint now, Duration period) {
     }
     Unit& u = units_[i];
     u.context->set_time(now, period, cycle_);
-    if (!guarded(report, name_, u.spec().name(), [&] { u.instance.object->tick(*u.context); })) {
+    if (!guarded(report, name_, u.name, [&] { u.instance.object->tick(*u.context); })) {
       // Its outputs may be half-written: readers must not take them for this cycle's.
       for (const auto& r : u.spec().provided()) blackboard_.clear_stamp(r.id);
     }
@@ -170,7 +177,7 @@ void Player::run_skill_stage(CycleReport& report, TimePoint now, Duration period
   std::size_t next = kNone;
   if (!wanted.empty()) {
     for (std::size_t s = 0; s < skills_.size(); ++s) {
-      if (skills_[s].spec().name() == wanted) next = s;
+      if (skills_[s].name == wanted) next = s;
     }
     if (next == kNone) {
       report.failures.push_back(
@@ -189,13 +196,13 @@ void Player::run_skill_stage(CycleReport& report, TimePoint now, Duration period
   if (next != active_skill_ && active_skill_ != kNone) {
     const std::size_t old = active_skill_;
     active_skill_ = kNone;
-    guarded(report, name_, skills_[old].spec().name(), [&] { skill(old).stop(context(old)); });
+    guarded(report, name_, skills_[old].name, [&] { skill(old).stop(context(old)); });
   }
   // Every cycle starts from the defaults (a stopped robot, no kick): a skill sets what it wants,
   // and nothing another skill set earlier, or this one set last cycle, is repeated by accident.
   reset_skill_outputs();
   if (next == kNone) return;
-  const std::string& name = skills_[next].spec().name();
+  const std::string& name = skills_[next].name;
   if (active_skill_ != next) {
     if (!guarded(report, name_, name, [&] { skill(next).start(context(next)); })) {
       reset_skill_outputs();

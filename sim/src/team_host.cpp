@@ -68,10 +68,10 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
       for (const auto& r : type->spec.required()) out.required.insert(r.id);
       for (const auto& r : type->spec.provided()) {
         out.provided.insert(r.id);
-        if (r.id == motion) out.motion_providers.insert(type->spec.name());
-        if (r.id == outbox) out.outbox_providers.insert(type->spec.name());
-        if (r.id == role_outbox) out.role_outbox_providers.insert(type->spec.name());
-        if (r.id == path_outbox) out.path_outbox_providers.insert(type->spec.name());
+        if (r.id == motion) out.motion_providers.insert(c.instance_name());
+        if (r.id == outbox) out.outbox_providers.insert(c.instance_name());
+        if (r.id == role_outbox) out.role_outbox_providers.insert(c.instance_name());
+        if (r.id == path_outbox) out.path_outbox_providers.insert(c.instance_name());
       }
     }
   }

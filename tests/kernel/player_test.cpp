@@ -154,6 +154,34 @@ TEST_F(PlayerTest, SkillStageRunsOnlyTheSelectedSkillAndSwitchesWithStopAndStart
   EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().omega, 0.0);
 }
 
+TEST_F(PlayerTest, OneSkillTypeRunsAsSeveralNamedInstancesWithTheirOwnParameters) {
+  // As action selection sets it up: one instance per network module.
+  Player p(registry_, {"p",
+                       components({"MakeAlpha"}),
+                       {{"RecordingSkill", {{"speed", 0.2, {}}}, "Slow"},
+                        {"RecordingSkill", {{"speed", 1.5, {}}}, "Fast"}},
+                       {"csf.model.SkillSelection"}});
+  EXPECT_THAT(p.skill_names(), ElementsAre("Slow", "Fast"));
+  auto& selection = p.blackboard().get<csf::model::SkillSelection>();
+  selection.skill = "Fast";
+  EXPECT_EQ(cycle(p).skill, "Fast");
+  EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().v, 1.5);
+  selection.skill = "Slow";
+  EXPECT_EQ(cycle(p).skill, "Slow");
+  EXPECT_EQ(p.active_skill(), "Slow");
+  EXPECT_DOUBLE_EQ(p.blackboard().get<csf::model::MotionCommand>().v, 0.2);
+  selection.skill = "RecordingSkill";  // the type is not an instance name here
+  EXPECT_FALSE(cycle(p).ok());
+}
+
+TEST_F(PlayerTest, TwoSkillInstancesOfOneNameAreRefused) {
+  const auto e = construction_error({"p",
+                                     components({"MakeAlpha"}),
+                                     {{"RecordingSkill", {}, "Go"}, {"OtherSkill", {}, "Go"}},
+                                     {"csf.model.SkillSelection"}});
+  EXPECT_THAT(e.what(), HasSubstr("two skills are named 'Go'"));
+}
+
 TEST_F(PlayerTest, AThrowingSkillIsStoppedTheRobotStopsAndTheNextCycleRestartsIt) {
   Player p(registry_, {"p",
                        components({"MakeAlpha"}),

@@ -3,7 +3,7 @@
 //
 // Non-skill components run every cycle in schedule order. Skills form one stage: the player
 // reads csf::model::SkillSelection (written by action selection or by the host) and runs the
-// selected skill only, calling stop()/start() when the selection changes; before it runs, the
+// skill instance of that name only, calling stop()/start() when the selection changes; before it runs, the
 // representations skills provide (the motion command) are reset to their defaults, so a skill
 // sets what it wants and nothing stale is repeated. A component that throws is reported with
 // its name and message, its writes of this cycle are forgotten (Context::updated<T>() is false
@@ -22,12 +22,16 @@ namespace csf {
 struct ComponentConfig {
   std::string type;                      // registered component name
   std::vector<RawParameter> parameters;  // validated against the type's declaration
+  // The instance's name: what SkillSelection names, what reports say. Empty: the type. Lets one
+  // skill type run as several instances with different parameters (one per network module).
+  std::string name = {};
+  const std::string& instance_name() const { return name.empty() ? type : name; }
 };
 
 struct PlayerSetup {
   std::string name;
   std::vector<ComponentConfig> components;  // kinds other than skill
-  std::vector<ComponentConfig> skills;      // kind skill; selected by name
+  std::vector<ComponentConfig> skills;      // kind skill; selected by instance name
   std::vector<std::string> inputs;          // representations the host writes (by name)
 };
 
@@ -61,6 +65,7 @@ class CSF_API Player {
   const Blackboard& blackboard() const { return blackboard_; }
   /// Component names in the order they run ("<skills>" marks the skill stage).
   std::vector<std::string> schedule() const;
+  /// The skill instances' names, in setup order.
   std::vector<std::string> skill_names() const;
   const std::string& active_skill() const;
   std::uint64_t cycles_run() const { return cycle_; }
