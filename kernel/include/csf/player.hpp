@@ -3,10 +3,10 @@
 //
 // Non-skill components run every cycle in schedule order. Skills form one stage: the player
 // reads csf::model::SkillSelection (written by action selection or by the host) and runs the
-// skill instance of that name only, calling stop()/start() when the selection changes; before it runs, the
-// representations skills provide (the motion command) are reset to their defaults, so a skill
-// sets what it wants and nothing stale is repeated. A component that throws is reported with
-// its name and message, its writes of this cycle are forgotten (Context::updated<T>() is false
+// skill instance of that name only, calling stop()/start() when the selection changes; before
+// it runs, the representations skills provide (the motion command) are reset to their defaults,
+// so a skill sets what it wants and nothing stale is repeated. A component that throws is reported
+// with its name and message, its writes of this cycle are forgotten (Context::updated<T>() is false
 // for its readers, who still run), and the next cycle runs it again. A skill that throws is
 // stopped and its outputs are reset to the defaults: the robot stops.
 #include <cstdint>
