@@ -88,4 +88,10 @@ const Selection& ActionSelection::decide() {
   return selection_;
 }
 
+std::vector<ComponentConfig> skill_instances(const Network& network) {
+  std::vector<ComponentConfig> out;
+  for (const Module& m : network.modules) out.push_back({m.skill, m.parameters, m.name});
+  return out;
+}
+
 }  // namespace csf::dsl

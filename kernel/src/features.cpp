@@ -67,7 +67,6 @@ const FeatureRegistry& FeatureRegistry::builtin() {
     r.add({"self.penalty_area_time", Q::time, "time spent in a penalty area without interruption"});
     r.add({"self.preferred_pose_distance", Q::length, "distance to the role's preferred pose"});
     r.add({"self.preferred_pose_angle", Q::angle, "heading error to the role's preferred pose"});
-    r.add({"self.wait_time", Q::time, "time spent waiting for a pass"});
     r.add({"self.border_distance", Q::length, "distance from the robot centre to the nearest field border"});
     // For the goalkeeper's tactics (paper Fig. 13).
     r.add({"ball.speed_to_own_goal", Q::speed,
@@ -78,6 +77,26 @@ const FeatureRegistry& FeatureRegistry::builtin() {
            "angle between the heading of the opponent nearest the ball and its bearing to the own goal centre"});
     r.add({"opponent.ball_line_to_own_goal", Q::angle,
            "angle between the line from the opponent nearest the ball to the ball and its bearing to the own goal centre"});
+    return r;
+  }();
+  return registry;
+}
+
+const FeatureRegistry& FeatureRegistry::builtin_propositions() {
+  static const FeatureRegistry registry = [] {
+    FeatureRegistry r;
+    using Q = Quantity;
+    r.add({"ball_seen", Q::truth, "the ball position is known (own sensors or the global model)"});
+    r.add({"have_ball", Q::truth, "the ball is between the flippers"});
+    r.add({"role_active", Q::truth, "the player's role is active"});
+    r.add({"role_strategic", Q::truth, "the player's role is strategic"});
+    r.add({"role_support", Q::truth, "the player's role is support"});
+    r.add({"teammate_waiting_for_pass", Q::truth, "a teammate signals that it waits for a pass"});
+    r.add({"ball_in_opp_goal", Q::truth, "the ball is in the opponent goal"});
+    r.add({"ball_in_own_goal", Q::truth, "the ball is in the own goal"});
+    r.add({"bump_defense_enabled", Q::truth, "BumpShootDefense is switched on for this game"});
+    r.add({"opponent_heading_tactics", Q::truth,
+           "the goalkeeper's tactics (e) and (f) are switched on for this game"});
     return r;
   }();
   return registry;

@@ -17,11 +17,14 @@ const bool registered = [] {
   (void)csf::representation_id<RoleState>();
   (void)csf::representation_id<MotionCommand>();
   (void)csf::representation_id<SkillSelection>();
+  (void)csf::representation_id<AppliedCommand>();
+  (void)csf::representation_id<BehaviorInputs>();
+  (void)csf::representation_id<ActionState>();
   (void)csf::representation_id<TeamMessage>();
   (void)csf::representation_id<TeamInbox>();
   (void)csf::representation_id<TeamOutbox>();
   (void)csf::representation_id<RoleOutbox>();
-  (void)csf::representation_id<PathOutbox>();
+  (void)csf::representation_id<SkillOutbox>();
   (void)csf::representation_id<TeamPaths>();
   return true;
 }();

@@ -31,7 +31,8 @@ struct TeamHost::Hosted {
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
   std::set<std::string> role_outbox_providers;
-  std::set<std::string> path_outbox_providers;
+  std::set<std::string> skill_outbox_providers;
+  model::MotionCommand applied;  // given to the world in the last step (robot players)
 };
 
 namespace {
@@ -52,7 +53,7 @@ struct Declared {
   std::set<std::string> motion_providers;
   std::set<std::string> outbox_providers;
   std::set<std::string> role_outbox_providers;
-  std::set<std::string> path_outbox_providers;
+  std::set<std::string> skill_outbox_providers;
 };
 
 Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
@@ -60,7 +61,7 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
   const RepresentationId motion = representation_id<model::MotionCommand>();
   const RepresentationId outbox = representation_id<model::TeamOutbox>();
   const RepresentationId role_outbox = representation_id<model::RoleOutbox>();
-  const RepresentationId path_outbox = representation_id<model::PathOutbox>();
+  const RepresentationId skill_outbox = representation_id<model::SkillOutbox>();
   for (const auto* list : {&setup.components, &setup.skills}) {
     for (const auto& c : *list) {
       const ComponentType* type = registry.find(c.type);
@@ -71,7 +72,7 @@ Declared declared(const ComponentRegistry& registry, const PlayerSetup& setup) {
         if (r.id == motion) out.motion_providers.insert(c.instance_name());
         if (r.id == outbox) out.outbox_providers.insert(c.instance_name());
         if (r.id == role_outbox) out.role_outbox_providers.insert(c.instance_name());
-        if (r.id == path_outbox) out.path_outbox_providers.insert(c.instance_name());
+        if (r.id == skill_outbox) out.skill_outbox_providers.insert(c.instance_name());
       }
     }
   }
@@ -188,6 +189,7 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   const Declared d = declared(*registry_, setup);
   add_input_if_needed(setup, d, representation_id<model::TeamInbox>());
   if (robot >= 0) add_input_if_needed(setup, d, representation_id<SimulatedRobot>());
+  if (robot >= 0) add_input_if_needed(setup, d, representation_id<model::AppliedCommand>());
 
   auto hosted = std::make_unique<Hosted>();
   hosted->robot = robot;
@@ -198,7 +200,7 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   hosted->motion_providers = d.motion_providers;
   hosted->outbox_providers = d.outbox_providers;
   hosted->role_outbox_providers = d.role_outbox_providers;
-  hosted->path_outbox_providers = d.path_outbox_providers;
+  hosted->skill_outbox_providers = d.skill_outbox_providers;
   Hosted* target = hosted.get();
   transport_->subscribe(address,
                         [target](const model::TeamMessage& m) { target->arrived.push_back(m); });
@@ -242,6 +244,11 @@ HostCycle TeamHost::step() {
     h.arrived.clear();
     // 2. The robot's sensors, for the sensor plugins.
     if (h.sensors) h.player->blackboard().put(SimulatedRobot{&*h.sensors, h.robot});
+    // What the robot executed in the last cycle (stall detection), if a component reads it.
+    Blackboard& board = h.player->blackboard();
+    if (h.robot >= 0 && board.has(representation_id<model::AppliedCommand>())) {
+      board.put(model::AppliedCommand{h.applied});
+    }
   }
   // 3. Every player's cycle.
   for (std::size_t i = 0; i < players_.size(); ++i) {
@@ -266,11 +273,11 @@ HostCycle TeamHost::step() {
 }
 
 void TeamHost::publish_outbox(Hosted& h, PlayerCycle& cycle, TimePoint now) {
-  // The observation reporter's outbox first, then role negotiation's, then the path-following
+  // The observation reporter's outbox first, then role negotiation's, then the running
   // skill's: all are sent alike.
   publish_messages<model::TeamOutbox>(h, h.outbox_providers, cycle, now);
   publish_messages<model::RoleOutbox>(h, h.role_outbox_providers, cycle, now);
-  publish_messages<model::PathOutbox>(h, h.path_outbox_providers, cycle, now);
+  publish_messages<model::SkillOutbox>(h, h.skill_outbox_providers, cycle, now);
 }
 
 void TeamHost::apply_command(Hosted& h, PlayerCycle& cycle) {
@@ -282,10 +289,12 @@ void TeamHost::apply_command(Hosted& h, PlayerCycle& cycle) {
   }
   try {
     world_->set_command(h.robot, command);
+    h.applied = command;
   } catch (const std::exception& e) {
     host_failure(
         cycle, fmt::format("the world refused the motion command, the robot stops: {}", e.what()));
     world_->set_command(h.robot, model::MotionCommand{});
+    h.applied = model::MotionCommand{};
   }
 }
 

@@ -125,12 +125,12 @@ class PathAnnouncer final : public csf::Component {
  public:
   static ComponentSpec describe() {
     return ComponentSpec("PathAnnouncer", ComponentKind::other)
-        .provides<csf::model::PathOutbox>();
+        .provides<csf::model::SkillOutbox>();
   }
   void tick(Context& ctx) override {
     csf::model::TeamMessage m;
     m.path = csf::model::PathAnnouncement{csf::model::Role::active, {{0.0, 0.0}, {1.0, 0.5}}, 0.9};
-    ctx.write<csf::model::PathOutbox>().messages.push_back(m);
+    ctx.write<csf::model::SkillOutbox>().messages.push_back(m);
   }
 };
 
@@ -380,7 +380,7 @@ TEST_F(TeamHostTest, RoleOutboxMessagesAreSentAfterTheTeamOutboxOnesAndNotWhenIt
   EXPECT_EQ(bus.statistics({0, 1}, {0, 2}).sent, 9u);
 }
 
-TEST_F(TeamHostTest, PathOutboxMessagesAreSentLikeTheOthersAndArriveWithTheirPath) {
+TEST_F(TeamHostTest, SkillOutboxMessagesAreSentLikeTheOthersAndArriveWithTheirPath) {
   host.add_robot_player(0, {0, 1}, setup("driver", {component("PathAnnouncer")}));
   auto& listener = host.add_robot_player(1, {0, 2}, setup("listener", {component("InboxCounter")}));
   std::vector<std::size_t> sent;
@@ -390,7 +390,7 @@ TEST_F(TeamHostTest, PathOutboxMessagesAreSentLikeTheOthersAndArriveWithTheirPat
             (std::vector<std::size_t>{0, 0, 1, 1}));
   EXPECT_TRUE(listener.blackboard().get<csf::model::TeamInbox>().messages.at(0).path.has_value());
   // The host emptied the outbox after sending it.
-  EXPECT_TRUE(host.player({0, 1}).blackboard().get<csf::model::PathOutbox>().messages.empty());
+  EXPECT_TRUE(host.player({0, 1}).blackboard().get<csf::model::SkillOutbox>().messages.empty());
 }
 
 TEST_F(TeamHostTest, TheOffFieldPlayerReceivesTheRobotPlayersMessages) {

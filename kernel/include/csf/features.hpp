@@ -32,6 +32,9 @@ class CSF_API FeatureRegistry {
 
   /// The features of the kernel's world model.
   static const FeatureRegistry& builtin();
+  /// The input propositions the world model offers (truth values: ball_seen, have_ball, ...),
+  /// as features of quantity truth.
+  static const FeatureRegistry& builtin_propositions();
 
  private:
   std::vector<Feature> features_;

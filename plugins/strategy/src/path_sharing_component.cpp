@@ -1,6 +1,6 @@
 // PathSharing: the teammates' current paths from the team inbox, for prioritized path
 // coordination (paper IV-C). A path-following skill sends its own path through
-// csf.model.PathOutbox and reads the teammates' here (docs/strategy.md, "Path sharing").
+// csf.model.SkillOutbox and reads the teammates' here (docs/strategy.md, "Path sharing").
 #include <csf/log.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/parameter_binding.hpp>

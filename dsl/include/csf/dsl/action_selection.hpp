@@ -12,6 +12,7 @@
 
 #include "csf/dsl/compiler.hpp"
 #include "csf/dsl/engine.hpp"
+#include "csf/player.hpp"
 
 namespace csf::dsl {
 
@@ -74,5 +75,9 @@ class ActionSelection {
   Selection selection_;
   std::uint64_t swaps_ = 0;
 };
+
+/// The skill instances a player needs to run `network`: one per module, named after the module,
+/// of the module's skill type, with the module's params (SkillSelection names the module).
+std::vector<ComponentConfig> skill_instances(const Network& network);
 
 }  // namespace csf::dsl

@@ -19,6 +19,12 @@ struct MotionCommand {
   Flippers flippers = Flippers::open;
 };
 
+/// The command the actuators executed in the last cycle (written by the host, or a robot's
+/// motor driver, before the cycle): what stall detection compares the robot's motion with.
+struct AppliedCommand {
+  MotionCommand command;
+};
+
 /// Which skill the player runs this cycle (written by action selection, or by a host).
 struct SkillSelection {
   std::string skill;  // a skill name of the player's setup; empty: none
@@ -28,3 +34,4 @@ struct SkillSelection {
 
 CSF_REPRESENTATION(csf::model::MotionCommand, "csf.model.MotionCommand");
 CSF_REPRESENTATION(csf::model::SkillSelection, "csf.model.SkillSelection");
+CSF_REPRESENTATION(csf::model::AppliedCommand, "csf.model.AppliedCommand");

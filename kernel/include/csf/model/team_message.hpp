@@ -47,6 +47,12 @@ struct PathAnnouncement {
   double speed = 0.0;                      // m/s it means to move along the path at
 };
 
+/// A supporter waiting for a pass (WaitForPass, paper V-B): where it waits. Sent every cycle
+/// while it waits; the teammate with the ball may pass (PassBall).
+struct PassRequest {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // field frame, m
+};
+
 /// The fused world model, sent back to the players.
 struct GlobalModel {
   std::optional<TrackedObject> ball;
@@ -59,6 +65,7 @@ struct TeamMessage {
   std::optional<RoleAnnouncement> role;
   std::optional<GlobalModel> global;
   std::optional<PathAnnouncement> path;
+  std::optional<PassRequest> pass_request;
 };
 
 /// Messages received since the last cycle (written by the host), and to be sent (read by it).
@@ -74,9 +81,10 @@ struct RoleOutbox {
   std::vector<TeamMessage> messages;  // headers are stamped when sent
 };
 
-/// A third outbox, for the current path (written by a path-following skill; a skill output, so
-/// it is empty in every cycle no such skill runs). The host sends it like the others.
-struct PathOutbox {
+/// A third outbox, for the running skill's messages: its current path (a path-following skill),
+/// its pass request (WaitForPass). A skill output, so it is empty in every cycle no such skill
+/// runs. The host sends it like the others.
+struct SkillOutbox {
   std::vector<TeamMessage> messages;  // headers are stamped when sent
 };
 
@@ -98,5 +106,5 @@ CSF_REPRESENTATION(csf::model::GlobalModel, "csf.model.GlobalModel");
 CSF_REPRESENTATION(csf::model::TeamInbox, "csf.model.TeamInbox");
 CSF_REPRESENTATION(csf::model::TeamOutbox, "csf.model.TeamOutbox");
 CSF_REPRESENTATION(csf::model::RoleOutbox, "csf.model.RoleOutbox");
-CSF_REPRESENTATION(csf::model::PathOutbox, "csf.model.PathOutbox");
+CSF_REPRESENTATION(csf::model::SkillOutbox, "csf.model.SkillOutbox");
 CSF_REPRESENTATION(csf::model::TeamPaths, "csf.model.TeamPaths");

@@ -1,7 +1,7 @@
 // GoToPos (paper V-B): follows a collision-free path to the preferred pose of the player's role
 // (the strategic and supporting players' main skill, section IV-A), coordinated with the
 // teammates' paths, and turns to the pose's heading once there. Its path goes to the teammates
-// through csf.model.PathOutbox (docs/skills.md).
+// through csf.model.SkillOutbox (docs/skills.md).
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
@@ -25,7 +25,7 @@ class GoToPos final : public csf::Skill {
         .requires_<csf::model::RoleState>()
         .requires_<csf::model::TeamPaths>()
         .provides<csf::model::MotionCommand>()
-        .provides<csf::model::PathOutbox>();
+        .provides<csf::model::SkillOutbox>();
   }
 
   void configure(const csf::Parameters& p) override {
@@ -54,7 +54,7 @@ class GoToPos final : public csf::Skill {
     request.now = context.now();
     const auto step = navigator_->step(request);
     context.write<csf::model::MotionCommand>() = step.command;
-    auto& outbox = context.write<csf::model::PathOutbox>();
+    auto& outbox = context.write<csf::model::SkillOutbox>();
     outbox.messages.clear();
     if (auto message = csf::skills::announcement_message(step)) {
       outbox.messages.push_back(std::move(*message));

@@ -18,7 +18,7 @@
 namespace {
 
 using csf::model::MotionCommand;
-using csf::model::PathOutbox;
+using csf::model::SkillOutbox;
 using csf::model::Pose2D;
 using csf::model::Role;
 using csf::model::RoleState;
@@ -75,7 +75,7 @@ Drive drive_alone(Pose2D start, Role role, Pose2D preferred, const std::vector<P
   for (int k = 0; k < cycles; ++k) {
     skill.put(world_of(run.pose, 2, {}, opponents));
     skill.tick();
-    const auto& outbox = skill.get<PathOutbox>();
+    const auto& outbox = skill.get<SkillOutbox>();
     if (!outbox.messages.empty()) {
       ++run.announced_cycles;
       run.longest_announcement =
@@ -174,7 +174,7 @@ double cross(bool coordinate) {
       p.skill->put(role_at(p.role, p.preferred));
       p.skill->tick();
       commands.push_back(p.skill->get<MotionCommand>());
-      for (auto m : p.skill->get<PathOutbox>().messages) {
+      for (auto m : p.skill->get<SkillOutbox>().messages) {
         m.header = {0, p.number, ++p.sequence, now};
         sent[1 - i].messages.push_back(std::move(m));
       }

@@ -18,10 +18,11 @@
 // One step(), at the world's time `now` (World::time(), before the physics step):
 //   1. deliver the team messages due by `now` (TeamTransport::deliver); each player's
 //      csf.model.TeamInbox holds exactly the messages delivered to it in this step;
-//   2. write each robot player's csf.sim.SimulatedRobot (its robot's sensors);
+//   2. write each robot player's csf.sim.SimulatedRobot (its robot's sensors) and, if it reads
+//      it, its csf.model.AppliedCommand (the command given to the world in the last step);
 //   3. run every player's cycle (Player::run_cycle(now, period)), in the order they were added;
 //   4. publish each player's csf.model.TeamOutbox, then its csf.model.RoleOutbox (role
-//      negotiation's messages), then its csf.model.PathOutbox (the path-following skill's),
+//      negotiation's messages), then its csf.model.SkillOutbox (the running skill's),
 //      through its TeamEndpoint (which stamps team, sender, sequence number and `now`), then
 //      empty the outboxes;
 //   5. give each robot player's csf.model.MotionCommand to the world (World::set_command);
@@ -30,11 +31,12 @@
 // k's physics step; a message sent in cycle k arrives in the first cycle at or after its arrival
 // time (never in cycle k itself).
 //
-// Inputs: a player's setup gets "csf.model.TeamInbox" (every player) and
-// "csf.sim.SimulatedRobot" (robot players) added to PlayerSetup::inputs when one of its
+// Inputs: a player's setup gets "csf.model.TeamInbox" (every player), "csf.sim.SimulatedRobot"
+// and "csf.model.AppliedCommand" (robot players) added to PlayerSetup::inputs when one of its
 // components or skills requires it and none provides it (and it is not listed yet), so a
-// setup that does not use them is scheduled exactly as written. The host writes both every
-// cycle regardless; an unused value is harmless.
+// setup that does not use them is scheduled exactly as written. The host writes the inbox and
+// the sensors every cycle regardless (an unused value is harmless), the applied command when
+// the player's blackboard has a slot for it.
 //
 // Failures never stop the host: a component that throws is in that player's CycleReport and
 // the other players run. What the host itself cannot do for a player (a command the world

@@ -8,7 +8,7 @@
 //   nav.reset();                                      // in start()
 //   const auto s = nav.step({field, world, target, role, paths, now});   // in tick()
 //   ctx.write<MotionCommand>() = s.command;
-//   ctx.write<PathOutbox>().messages.push_back(announcement_message(s));
+//   ctx.write<SkillOutbox>().messages.push_back(announcement_message(s));
 #include <Eigen/Core>
 #include <optional>
 
