@@ -1,6 +1,7 @@
 # The basic skills (paper V-B), one shared library each, and the library they share
 # (planning scenes, the path-following navigator, common parameters). docs/skills.md.
 add_subdirectory(support)
+add_subdirectory(ball_play)
 # One folder per skill plugin. A folder is added once it has its CMakeLists.txt, so skills can
 # land one by one.
 foreach(skill

@@ -11,6 +11,7 @@
 //   ctx.write<SkillOutbox>().messages.push_back(announcement_message(s));
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
@@ -45,6 +46,9 @@ struct NavigationRequest {
   model::Role role = model::Role::none;
   const model::TeamPaths* teammates = nullptr;  // none: no coordination
   TimePoint now{};
+  // The skill's own obstacles, added to the scene (GoToBall: the ball, so that the path to the
+  // spot behind it goes around it).
+  std::vector<planning::Disc> extra_obstacles;
 };
 
 struct NavigationStep {

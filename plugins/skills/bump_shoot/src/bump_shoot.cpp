@@ -1,0 +1,172 @@
+// BumpShootOffense and BumpShootDefense (paper V-B): "against fast playing teams the CS Freiburg
+// players are often outperformed in the race for the ball when approaching it carefully ...
+// Both let the robot rush to the ball and hit it forwards while still avoiding obstacles."
+// The hit direction is the only difference: into the widest free part of the opponent goal
+// (offense), or away from the own goal and towards the opponent half (defense). Lined up behind
+// the ball within align_angle of that direction, the robot drives at it at full speed with the
+// flippers open and fires the plate as the ball enters the mouth: no stop, no capture.
+// Otherwise it first races to a point behind the ball, around the ball if it stands on the
+// wrong side, and around robots in its way (docs/skills_group_b.md).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <csf/fields/geometry_goal.hpp>
+#include <csf/model/motion.hpp>
+#include <csf/model/world_model.hpp>
+#include <csf/plugin.hpp>
+#include <csf/skills/ball_play/field_lines.hpp>
+#include <csf/skills/ball_play/kick_parameter.hpp>
+#include <csf/skills/ball_play/situation.hpp>
+#include <csf/skills/ball_play/steering.hpp>
+#include <csf/skills/body.hpp>
+#include <csf/skills/skill_parameters.hpp>
+
+namespace {
+
+namespace bp = csf::skills::ball_play;
+using csf::ParameterSpec;
+using csf::model::MotionCommand;
+
+// Behind the ball: the staging point this far back from it along the hit direction; the way
+// there keeps this far from the ball, so the robot does not hit it the wrong way.
+constexpr double kStageBack = 0.6;    // m
+constexpr double kBallBerth = 0.5;    // m, robot centre to ball centre
+constexpr double kRobotBerth = 0.15;  // m between the robots' circles on a detour
+constexpr double kTurnGain = 4.0;     // 1/s: a racing turn
+
+enum class Play { offense, defense };
+
+template <Play play>
+class BumpShoot final : public csf::Skill {
+ public:
+  static csf::ComponentSpec describe() {
+    csf::ComponentSpec spec(play == Play::offense ? "BumpShootOffense" : "BumpShootDefense",
+                            csf::ComponentKind::skill);
+    spec.summary(
+        play == Play::offense
+            ? "Rushes at the ball and hits it into the opponent goal without capturing it"
+            : "Rushes at the ball and hits it away from the own goal without capturing it");
+    csf::skills::declare_field_parameter(spec);
+    spec.parameter(ParameterSpec::real("max_speed", 1.0, "m/s", "rushing speed").range(0.05, 3.0))
+        .parameter(ParameterSpec::real("max_omega", 3.0, "rad/s", "turn rate").range(0.1, 6.3))
+        .parameter(ParameterSpec::real("align_angle", 0.35, "rad",
+                                       "lined up behind the ball this well, it rushes")
+                       .range(0.05, 1.0));
+    bp::declare_kick_parameter(spec, "kick", "strong", "the plate fires as the ball arrives");
+    return spec.requires_<csf::model::WorldModel>().provides<MotionCommand>();
+  }
+
+  void configure(const csf::Parameters& p) override {
+    field_ = csf::skills::field_of(p);
+    goal_ = bp::goal_mouth(field_, csf::sim::End::opponent);
+    own_goal_ = field_.goal(csf::sim::End::own).centre;
+    max_speed_ = p.real("max_speed");
+    max_omega_ = p.real("max_omega");
+    align_ = p.real("align_angle");
+    kick_ = bp::kick_of(p, "kick");
+  }
+
+  void tick(csf::Context& context) override {
+    const bp::Situation s = bp::situation_of(context.read<csf::model::WorldModel>(), body_);
+    context.write<MotionCommand>() = command_for(s);
+  }
+
+ private:
+  MotionCommand command_for(const bp::Situation& s) const {
+    MotionCommand stop;  // flippers open: a bump shot never captures the ball
+    if (!s.ball) return stop;
+    const Eigen::Vector2d ball = *s.ball, self = s.self.position();
+    const Eigen::Vector2d hit = hit_direction(s);
+    const Eigen::Vector2d to_ball = ball - self;
+    const double off_line = std::acos(std::clamp(to_ball.normalized().dot(hit), -1.0, 1.0));
+    const bool lined_up = to_ball.norm() > 1e-6 && off_line <= align_;
+    Eigen::Vector2d waypoint = ball;
+    if (!lined_up) waypoint = detour(self, staging_point(self, ball, hit), s.robots());
+    MotionCommand command = drive_to(s.self, waypoint, lined_up);
+    const double heading_off = std::acos(std::clamp(bp::unit(s.self.theta).dot(hit), -1.0, 1.0));
+    if (lined_up && heading_off <= align_ &&
+        csf::skills::ball_in_mouth(body_, s.self, ball, bp::kHoldTolerance)) {
+      command.kick = kick_;
+    }
+    return command;
+  }
+
+  Eigen::Vector2d hit_direction(const bp::Situation& s) const {
+    if constexpr (play == Play::offense) {
+      const std::vector<csf::fields::Disc> robots = s.robots();
+      const auto view = csf::fields::free_goal_intervals(*s.ball, goal_, robots, body_.ball_radius);
+      const Eigen::Vector2d target =
+          view.viewer == csf::fields::GoalView::Viewer::in_front && view.widest
+              ? view.widest->centre_point
+              : Eigen::Vector2d((goal_.right_post + goal_.left_post) / 2);
+      return (target - *s.ball).normalized();
+    } else {
+      // Away from the own goal, tipped towards the opponent half.
+      const Eigen::Vector2d away = (*s.ball - own_goal_).normalized();
+      return (away + Eigen::Vector2d{1.0, 0.0}).normalized();
+    }
+  }
+
+  // Behind the ball; if the straight way there passes the ball too closely, first beside it.
+  static Eigen::Vector2d staging_point(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
+                                       const Eigen::Vector2d& hit) {
+    const Eigen::Vector2d stage = ball - kStageBack * hit;
+    if (csf::fields::distance_to_segment(ball, {self, stage}) >= kBallBerth) return stage;
+    const Eigen::Vector2d left{-hit.y(), hit.x()};
+    const double side = left.dot(self - ball) >= 0.0 ? 1.0 : -1.0;
+    return ball + side * kStageBack * left - 0.2 * hit;
+  }
+
+  // Around the first robot on the way to `to`, on the side the way passes it.
+  Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                         const std::vector<csf::fields::Disc>& robots) const {
+    const double berth = bp::kRobotRadius + body_.radius() + kRobotBerth;
+    const csf::fields::Segment way{from, to};
+    const csf::fields::Disc* first = nullptr;
+    double first_along = 1e9;
+    for (const auto& r : robots) {
+      if (csf::fields::distance_to_segment(r.centre, way) >= berth - kRobotBerth / 2) continue;
+      const double along = (r.centre - from).dot((to - from).normalized());
+      if (along > 0.0 && along < first_along) {
+        first = &r;
+        first_along = along;
+      }
+    }
+    if (first == nullptr) return to;
+    const Eigen::Vector2d near = csf::fields::closest_point(first->centre, way);
+    Eigen::Vector2d out = near - first->centre;
+    if (out.norm() < 1e-6) out = Eigen::Vector2d{-(to - from).y(), (to - from).x()};
+    return first->centre + berth * out.normalized();
+  }
+
+  MotionCommand drive_to(const csf::model::Pose2D& self, const Eigen::Vector2d& point,
+                         bool rushing) const {
+    MotionCommand command;  // flippers open
+    const double error =
+        csf::model::normalize_angle(bp::bearing(self.position(), point) - self.theta);
+    command.omega = bp::turn_rate(error, max_omega_, kTurnGain);
+    // Rushing: full speed on; racing to the staging point: turn first, then go.
+    const double c = std::max(0.0, std::cos(error));
+    command.v = max_speed_ * (rushing ? c : c * c);
+    return command;
+  }
+
+  csf::sim::Field field_;
+  csf::fields::GoalMouth goal_;
+  Eigen::Vector2d own_goal_ = Eigen::Vector2d::Zero();
+  csf::skills::Body body_;
+  double max_speed_ = 1.0;
+  double max_omega_ = 3.0;
+  double align_ = 0.35;
+  csf::model::Kick kick_ = csf::model::Kick::strong;
+};
+
+using BumpShootOffense = BumpShoot<Play::offense>;
+using BumpShootDefense = BumpShoot<Play::defense>;
+
+}  // namespace
+
+CSF_PLUGIN("csf_skill_bump_shoot", "0.1.0");
+CSF_COMPONENT(BumpShootOffense);
+CSF_COMPONENT(BumpShootDefense);

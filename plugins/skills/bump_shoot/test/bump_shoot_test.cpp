@@ -1,0 +1,131 @@
+// BumpShootOffense and BumpShootDefense through the test kit, in a closed kinematic loop with a
+// scripted ball that a robot's front knocks forwards: lined up, the robot hits the ball at speed
+// (flippers open, no stop to capture it) into the free side of the goal; from the wrong side of
+// the ball it goes round it first and never knocks it towards its own goal; in defence the ball
+// goes away from the own goal.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <csf/error.hpp>
+#include <csf/fields/geometry_sight.hpp>
+#include <csf/skills/ball_play/situation.hpp>
+#include <csf/skills/ball_play/test/closed_loop.hpp>
+#include <csf/testing/harness.hpp>
+
+namespace {
+
+namespace bp = csf::skills::ball_play;
+using bp::test::ClosedLoop;
+using bp::test::ScriptedBall;
+using csf::model::MotionCommand;
+using csf::model::Pose2D;
+using csf::testing::ComponentHarness;
+using csf::testing::PluginUnderTest;
+
+const PluginUnderTest& plugin() {
+  static const PluginUnderTest p(CSF_BUMP_SHOOT_PLUGIN);
+  return p;
+}
+
+struct Hit {
+  int cycle = -1;            // when the ball first moved
+  double robot_speed = 0.0;  // m/s commanded then
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // the ball's, a cycle after
+  bool pushed_backwards = false;  // the ball ever moved towards the own goal (−x)
+};
+
+Hit race(ClosedLoop& loop, int cycles) {
+  Hit h;
+  for (int k = 0; k < cycles; ++k) {
+    loop.run(1);
+    const Eigen::Vector2d v = loop.ball->velocity();
+    if (v.x() < -1e-9) h.pushed_backwards = true;
+    if (h.cycle < 0 && v.norm() > 1e-9) {
+      h.cycle = k;
+      h.robot_speed = loop.commands.back().v;
+      h.from = loop.ball->position();
+      h.velocity = v;
+    }
+    EXPECT_EQ(loop.commands.back().flippers, csf::model::Flippers::open) << "cycle " << k;
+  }
+  return h;
+}
+
+double goal_line_y(const Hit& h) {
+  return h.from.y() + (4.5 - h.from.x()) / h.velocity.x() * h.velocity.y();
+}
+
+TEST(BumpShootOffense, RushesAtTheBallAndHitsItPastTheGoalkeeper) {
+  ComponentHarness skill(plugin().registry(), "BumpShootOffense");
+  const Pose2D keeper{4.15, 0.45, std::numbers::pi};
+  const Pose2D racer{3.3, 0.95, -2.0};  // the opponent racing for the ball
+  ClosedLoop loop{skill, {1.8, 0.0, 0.0}, ScriptedBall({3.0, 0.1}), {keeper, racer}};
+  const Hit h = race(loop, 30);
+  ASSERT_GE(h.cycle, 0);
+  RecordProperty("hit_cycle", h.cycle);
+  RecordProperty("robot_speed_at_hit", std::to_string(h.robot_speed));
+  RecordProperty("ball_speed", std::to_string(h.velocity.norm()));
+  RecordProperty("goal_line_y", std::to_string(goal_line_y(h)));
+  EXPECT_LT(h.cycle, 15);                       // 1.2 m to the ball in under 1.5 s
+  EXPECT_GT(h.robot_speed, 0.8);                // hit at speed: no stop to capture it
+  EXPECT_GT(h.velocity.norm(), h.robot_speed);  // knocked away, faster than the robot: not carried
+  EXPECT_GT(h.velocity.x(), 0.0);
+  const double y = goal_line_y(h);
+  EXPECT_GT(y, -1.0 + 0.11);  // into the goal,
+  EXPECT_LT(y, 1.0 - 0.11);
+  const std::vector<csf::fields::Disc> discs{{keeper.position(), bp::kRobotRadius}};
+  EXPECT_TRUE(csf::fields::line_of_sight(h.from, {4.5, y}, discs, {}, 0.11).free);  // past it
+  EXPECT_FALSE(loop.ball->held());
+}
+
+TEST(BumpShootOffense, FromTheWrongSideItGoesRoundTheBallFirst) {
+  ComponentHarness skill(plugin().registry(), "BumpShootOffense");
+  ClosedLoop loop{skill, {3.4, 0.05, std::numbers::pi}, ScriptedBall({2.5, 0.0})};
+  const Hit h = race(loop, 80);
+  ASSERT_GE(h.cycle, 0);
+  RecordProperty("hit_cycle", h.cycle);
+  EXPECT_FALSE(h.pushed_backwards);
+  EXPECT_GT(h.velocity.x(), 0.5);
+  EXPECT_LT(std::abs(goal_line_y(h)), 1.0 - 0.11);
+}
+
+TEST(BumpShootDefense, HitsTheBallAwayFromTheOwnGoal) {
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  const Eigen::Vector2d own_goal{-4.5, 0.0};
+  const Eigen::Vector2d ball{-3.0, 0.8};
+  ClosedLoop loop{skill, {-3.9, 0.2, 0.5}, ScriptedBall(ball), {{-2.6, 1.3, -2.5}}};
+  const Hit h = race(loop, 40);
+  ASSERT_GE(h.cycle, 0);
+  RecordProperty("hit_cycle", h.cycle);
+  RecordProperty("ball_vx", std::to_string(h.velocity.x()));
+  RecordProperty("ball_vy", std::to_string(h.velocity.y()));
+  EXPECT_GT(h.velocity.x(), 0.5);  // towards the opponent half
+  EXPECT_GT(h.velocity.dot(ball - own_goal), 0.0);
+  EXPECT_GT((loop.ball->position() - own_goal).norm(), (ball - own_goal).norm() + 1.0);
+}
+
+TEST(BumpShootDefense, WithoutABallItStops) {
+  for (const char* name : {"BumpShootOffense", "BumpShootDefense"}) {
+    ComponentHarness skill(plugin().registry(), name);
+    ClosedLoop loop{skill, {0.0, 0.0, 0.0}};
+    EXPECT_NO_THROW(loop.run(5));
+    for (const MotionCommand& c : loop.commands) {
+      EXPECT_EQ(c.v, 0.0);
+      EXPECT_EQ(c.omega, 0.0);
+      EXPECT_EQ(c.kick, csf::model::Kick::none);
+    }
+  }
+}
+
+TEST(BumpShootOffense, RefusesParametersOutOfRange) {
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "BumpShootOffense", {{"max_speed", 5.0}}),
+               csf::Error);
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "BumpShootDefense", {{"align_angle", 2.0}}),
+               csf::Error);
+}
+
+}  // namespace

@@ -1,0 +1,16 @@
+# csf_skill_go_to_ball: GoToBall, the path to a spot behind the ball.
+csf_add_plugin(NAME csf_skill_go_to_ball SOURCES src/go_to_ball.cpp
+               LINK csf::skill_support)
+
+if(CSF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(csf_skill_go_to_ball_test test/go_to_ball_test.cpp)
+  target_link_libraries(csf_skill_go_to_ball_test PRIVATE csf::testing csf::skill_support
+                                                          csf::skill_test_support GTest::gtest_main
+                                                          csf_warnings)
+  target_compile_definitions(csf_skill_go_to_ball_test PRIVATE
+    CSF_GO_TO_BALL_PLUGIN="$<TARGET_FILE:csf_skill_go_to_ball>")
+  add_dependencies(csf_skill_go_to_ball_test csf_skill_go_to_ball)
+  gtest_discover_tests(csf_skill_go_to_ball_test DISCOVERY_MODE PRE_TEST)
+endif()

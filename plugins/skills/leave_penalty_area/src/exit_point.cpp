@@ -1,0 +1,62 @@
+// Exit points of the penalty areas (exit_point.hpp).
+#include "exit_point.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace csf::skills::leave_penalty_area {
+
+namespace {
+
+constexpr double kSampleStep = 0.05;  // m, between candidate points along the area's outline
+
+// Points every kSampleStep along the outline of `area` grown by `clearance` on every side.
+std::vector<Eigen::Vector2d> outline(const sim::Rect& area, double clearance) {
+  const sim::Rect grown{area.x_min - clearance, area.y_min - clearance, area.x_max + clearance,
+                        area.y_max + clearance};
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> sides{
+      {{grown.x_min, grown.y_min}, {grown.x_max, grown.y_min}},
+      {{grown.x_max, grown.y_min}, {grown.x_max, grown.y_max}},
+      {{grown.x_max, grown.y_max}, {grown.x_min, grown.y_max}},
+      {{grown.x_min, grown.y_max}, {grown.x_min, grown.y_min}}};
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& [a, b] : sides) {
+    const double length = (b - a).norm();
+    const int steps = static_cast<int>(std::ceil(length / kSampleStep));
+    for (int i = 0; i < steps; ++i)
+      points.push_back(a + (b - a) * (i / static_cast<double>(steps)));
+  }
+  return points;
+}
+
+}  // namespace
+
+std::optional<sim::End> penalty_area_at(const sim::Field& field, const Eigen::Vector2d& position,
+                                        double reach) {
+  for (const sim::End end : {sim::End::own, sim::End::opponent}) {
+    if (field.penalty_area(end).contains(position, reach)) return end;
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Rect& area,
+                                          double clearance, const Eigen::Vector2d& position,
+                                          const planning::PathPlanner& planner,
+                                          const planning::Scene& scene) {
+  const sim::Rect playing = field.playing_area();
+  std::optional<Eigen::Vector2d> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : outline(area, clearance)) {
+    // The goal-line side leads off the field or into the goal: not a way out.
+    if (!playing.contains(p)) continue;
+    const double distance = (p - position).norm();
+    if (distance < best_distance && planner.point_free(scene, p)) {
+      best = p;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+}  // namespace csf::skills::leave_penalty_area

@@ -1,0 +1,25 @@
+#pragma once
+// Where LeavePenaltyArea goes: the nearest point clearly outside the penalty area the robot is
+// in, on the field side (not through the goal line), where the robot may stand.
+#include <Eigen/Core>
+#include <optional>
+
+#include <csf/planning/planner.hpp>
+#include <csf/planning/scene.hpp>
+#include <csf/sim/field.hpp>
+
+namespace csf::skills::leave_penalty_area {
+
+/// The penalty area any part of a robot at `position` with circumscribed radius `reach` is in.
+std::optional<sim::End> penalty_area_at(const sim::Field& field, const Eigen::Vector2d& position,
+                                        double reach);
+
+/// The free point nearest to `position` whose distance from `area` is `clearance` (so a robot
+/// with that reach plus margin stands clearly outside it), with its centre on the playing area.
+/// None if every such point is taken.
+std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Rect& area,
+                                          double clearance, const Eigen::Vector2d& position,
+                                          const planning::PathPlanner& planner,
+                                          const planning::Scene& scene);
+
+}  // namespace csf::skills::leave_penalty_area

@@ -1,0 +1,156 @@
+// LeavePenaltyArea through the test kit, in a closed kinematic loop: from the own and the
+// opponent penalty area, on both rules variants, the robot leaves the area well within the
+// 10-seconds rule and ends clearly outside it, takes the nearest way out, goes around robots
+// blocking it without touching them, announces its path, and stands when outside every area.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <csf/error.hpp>
+#include <csf/model/role.hpp>
+#include <csf/model/team_message.hpp>
+#include <csf/sim/field.hpp>
+#include <csf/skills/test/scripted_world.hpp>
+#include <csf/testing/harness.hpp>
+
+namespace {
+
+using csf::model::MotionCommand;
+using csf::model::SkillOutbox;
+using csf::model::Pose2D;
+using csf::model::Role;
+using csf::model::RoleState;
+using csf::model::TeamPaths;
+using csf::sim::End;
+using csf::skills::test::drive;
+using csf::skills::test::world_of;
+using csf::testing::ComponentHarness;
+using csf::testing::ParameterList;
+using csf::testing::PluginUnderTest;
+
+constexpr double kPeriod = 0.1;
+constexpr double kRobotRadius = 0.31;  // the body's circumscribed circle
+constexpr double kPi = std::numbers::pi;
+
+const PluginUnderTest& plugin() {
+  static const PluginUnderTest p(CSF_LEAVE_PENALTY_AREA_PLUGIN);
+  return p;
+}
+
+// Whether any part of a robot at `p` (its circle) is in the penalty area at `end`.
+bool in_area(const csf::sim::Field& field, End end, const Pose2D& p) {
+  return field.penalty_area(end).contains(p.position(), kRobotRadius);
+}
+
+struct Leave {
+  Pose2D pose;
+  double seconds_to_leave = -1.0;  // until no part of the body is in the area
+  double closest_opponent = 1e9;   // centre to centre
+  int announced_cycles = 0;
+  bool reentered = false;
+};
+
+Leave leave(Pose2D start, End end, const std::vector<Pose2D>& opponents, int cycles,
+            const ParameterList& parameters = {}, const std::string& rules = "2001") {
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea", parameters);
+  const csf::sim::Field field = csf::sim::Field::of_rules(rules);
+  RoleState role;
+  role.role = Role::support;
+  skill.put(role);
+  skill.put(TeamPaths{});
+  Leave run{start};
+  for (int k = 0; k < cycles; ++k) {
+    skill.put(world_of(run.pose, 2, {}, opponents));
+    skill.tick();
+    if (!skill.get<SkillOutbox>().messages.empty()) ++run.announced_cycles;
+    run.pose = drive(run.pose, skill.get<MotionCommand>(), kPeriod);
+    for (const auto& o : opponents) {
+      run.closest_opponent =
+          std::min(run.closest_opponent, std::hypot(run.pose.x - o.x, run.pose.y - o.y));
+    }
+    const bool inside = in_area(field, end, run.pose);
+    if (!inside && run.seconds_to_leave < 0) run.seconds_to_leave = (k + 1) * kPeriod;
+    if (inside && run.seconds_to_leave >= 0) run.reentered = true;
+  }
+  return run;
+}
+
+// Gap between the robot's circle and the area's outline (negative: overlapping).
+double gap_outside(End end, const Pose2D& p) {
+  const csf::sim::Rect a = csf::sim::Field::rules_2001().penalty_area(end);
+  const double dx = std::max({a.x_min - p.x, 0.0, p.x - a.x_max});
+  const double dy = std::max({a.y_min - p.y, 0.0, p.y - a.y_max});
+  return std::hypot(dx, dy) - kRobotRadius;
+}
+
+void expect_left(const Leave& run, End end, double within_seconds) {
+  EXPECT_GT(run.seconds_to_leave, 0.0);
+  EXPECT_LE(run.seconds_to_leave, within_seconds);
+  EXPECT_FALSE(run.reentered);
+  EXPECT_NEAR(gap_outside(end, run.pose), 0.15, 0.06);  // clearly outside: the margin
+}
+
+TEST(LeavePenaltyArea, LeavesTheOwnAreaForwardsOnTheNearestWay) {
+  // Deep in the own area (x from −4.5 to −3.5): the front side is 0.7 m away, a lateral one 1.5.
+  const Leave run = leave({-4.2, 0.0, kPi / 2}, End::own, {}, 60);
+  expect_left(run, End::own, 3.0);
+  EXPECT_GT(run.pose.x, -3.5);           // out through the front
+  EXPECT_LT(std::abs(run.pose.y), 0.1);  // straight ahead of where it stood
+  EXPECT_GT(run.announced_cycles, 5);
+}
+
+TEST(LeavePenaltyArea, LeavesTheOpponentAreaSidewaysWhenThatIsNearer) {
+  const Leave run = leave({4.0, -1.3, 0.0}, End::opponent, {}, 60);
+  expect_left(run, End::opponent, 3.0);
+  EXPECT_LT(run.pose.y, -1.5);  // out through the −y side
+}
+
+TEST(LeavePenaltyArea, GoesAroundOpponentsBlockingTheWayOut) {
+  std::vector<Pose2D> wall;
+  for (double y = -1.5; y <= 1.51; y += 0.6) wall.push_back({-3.0, y, 0.0});
+  const Leave run = leave({-4.0, 0.2, 0.0}, End::own, wall, 100);
+  expect_left(run, End::own, 6.0);
+  EXPECT_GT(run.closest_opponent, 2 * kRobotRadius);
+}
+
+TEST(LeavePenaltyArea, LeavesOnThe2002FieldToo) {
+  const Leave run = leave({-4.1, 1.0, 0.0}, End::own, {}, 60, {{"field", "2002"}}, "2002");
+  expect_left(run, End::own, 3.0);
+}
+
+TEST(LeavePenaltyArea, HonoursTheMargin) {
+  const Leave run = leave({-4.2, 0.0, 0.0}, End::own, {}, 60, {{"margin", 0.5}});
+  EXPECT_NEAR(gap_outside(End::own, run.pose), 0.5, 0.06);
+}
+
+TEST(LeavePenaltyArea, OutsideEveryAreaItStands) {
+  const Leave run = leave({0.0, 0.0, 0.3}, End::own, {}, 10);
+  EXPECT_LT(std::hypot(run.pose.x, run.pose.y), 1e-12);
+  EXPECT_EQ(run.announced_cycles, 0);
+}
+
+TEST(LeavePenaltyArea, NotLocalizedItStops) {
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  skill.put(RoleState{});
+  skill.put(TeamPaths{});
+  auto world = world_of({-4.0, 0.0, 0.0}, 2);
+  world.localized = false;
+  skill.put(world);
+  EXPECT_NO_THROW(skill.tick(3));
+  EXPECT_EQ(skill.get<MotionCommand>().v, 0.0);
+  EXPECT_EQ(skill.get<MotionCommand>().omega, 0.0);
+  EXPECT_TRUE(skill.get<SkillOutbox>().messages.empty());
+}
+
+TEST(LeavePenaltyArea, RefusesParametersOutOfRange) {
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "LeavePenaltyArea", {{"margin", -0.1}}),
+               csf::Error);
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "LeavePenaltyArea", {{"max_speed", 0.0}}),
+               csf::Error);
+}
+
+}  // namespace

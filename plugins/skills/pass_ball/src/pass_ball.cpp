@@ -1,0 +1,103 @@
+// PassBall (paper V-B): a supporter waits for the ball where it can score directly; the ball
+// owner "decides whether to pass the ball (PassBall) or to try to score a goal by itself". The
+// receiver is, for now, the teammate closest to the opponent goal that is not the goalkeeper
+// (shirt number 1) — the rule needs no role information; once WaitForPass announces who waits,
+// that teammate should be taken instead. The robot turns with the ball until its heading points
+// at the receiver and kicks (normally: a pass, not a shot) once aligned and the line to the
+// receiver is free; a blocked line keeps the ball (docs/skills_group_b.md).
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include <csf/fields/geometry_sight.hpp>
+#include <csf/model/motion.hpp>
+#include <csf/model/world_model.hpp>
+#include <csf/plugin.hpp>
+#include <csf/skills/ball_play/aiming.hpp>
+#include <csf/skills/ball_play/kick_parameter.hpp>
+#include <csf/skills/ball_play/situation.hpp>
+#include <csf/skills/body.hpp>
+#include <csf/skills/skill_parameters.hpp>
+
+namespace {
+
+namespace bp = csf::skills::ball_play;
+using csf::ParameterSpec;
+using csf::model::MotionCommand;
+
+constexpr std::uint8_t kGoalkeeperNumber = 1;
+
+class PassBall final : public csf::Skill {
+ public:
+  static csf::ComponentSpec describe() {
+    csf::ComponentSpec spec("PassBall", csf::ComponentKind::skill);
+    spec.summary("Turns with the ball to the teammate nearest the opponent goal and passes");
+    csf::skills::declare_field_parameter(spec);
+    spec.parameter(ParameterSpec::real("max_omega", 1.5, "rad/s", "turn rate with the ball")
+                       .range(0.1, 3.0))
+        .parameter(
+            ParameterSpec::real("aim_error", 0.15, "m", "allowed miss at the receiver when kicking")
+                .range(0.02, 0.5));
+    bp::declare_kick_parameter(spec, "kick", "normal", "kick strength of the pass");
+    return spec.requires_<csf::model::WorldModel>().provides<MotionCommand>();
+  }
+
+  void configure(const csf::Parameters& p) override {
+    field_ = csf::skills::field_of(p);
+    goal_ = field_.goal(csf::sim::End::opponent).centre;
+    aim_.max_omega = p.real("max_omega");
+    aim_error_ = p.real("aim_error");
+    kick_ = bp::kick_of(p, "kick");
+  }
+
+  void start(csf::Context& context) override {
+    last_ = bp::current_motion(context.read<csf::model::WorldModel>());
+  }
+
+  void tick(csf::Context& context) override {
+    const bp::Situation s = bp::situation_of(context.read<csf::model::WorldModel>(), body_);
+    last_ = command_for(s);
+    context.write<MotionCommand>() = last_;
+  }
+
+ private:
+  MotionCommand command_for(const bp::Situation& s) const {
+    if (!s.ball) return bp::hold_still();
+    const std::optional<bp::Teammate> receiver = receiver_of(s);
+    if (!receiver) return bp::hold_still();  // nobody to pass to: keep the ball
+    const Eigen::Vector2d to = receiver->disc.centre;
+    bp::AimConfig aim = aim_;
+    // The heading is measured at the robot centre: the miss at the receiver is the heading
+    // error times the distance from there.
+    const double distance = std::max(0.1, (to - s.self.position()).norm());
+    aim.tolerance = std::clamp(aim_error_ / distance, 0.01, 0.3);
+    const bp::Aim a = bp::aim_at(s.self, to, aim, last_);
+    const std::vector<csf::fields::Disc> others = s.robots_except(receiver->number);
+    const bool free = csf::fields::line_of_sight(*s.ball, to, others, {}, body_.ball_radius).free;
+    return bp::kick_when_aligned(a, s.held && free, kick_);
+  }
+
+  // The teammate closest to the opponent goal, the goalkeeper left out.
+  std::optional<bp::Teammate> receiver_of(const bp::Situation& s) const {
+    std::optional<bp::Teammate> best;
+    for (const bp::Teammate& t : s.teammates) {
+      if (t.number == kGoalkeeperNumber) continue;
+      if (!best || (t.disc.centre - goal_).norm() < (best->disc.centre - goal_).norm()) best = t;
+    }
+    return best;
+  }
+
+  csf::sim::Field field_;
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  csf::skills::Body body_;
+  bp::AimConfig aim_;
+  double aim_error_ = 0.15;
+  csf::model::Kick kick_ = csf::model::Kick::normal;
+  MotionCommand last_;
+};
+
+}  // namespace
+
+CSF_PLUGIN("csf_skill_pass_ball", "0.1.0");
+CSF_COMPONENT(PassBall);
