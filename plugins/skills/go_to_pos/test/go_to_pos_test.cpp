@@ -18,10 +18,10 @@
 namespace {
 
 using csf::model::MotionCommand;
-using csf::model::SkillOutbox;
 using csf::model::Pose2D;
 using csf::model::Role;
 using csf::model::RoleState;
+using csf::model::SkillOutbox;
 using csf::model::TeamPaths;
 using csf::model::WorldModel;
 using csf::skills::test::drive;
@@ -65,7 +65,7 @@ struct Drive {
 
 // One GoToPos alone in a scripted world with standing opponents, for `cycles` cycles.
 Drive drive_alone(Pose2D start, Role role, Pose2D preferred, const std::vector<Pose2D>& opponents,
-                int cycles, const ParameterList& parameters = {}) {
+                  int cycles, const ParameterList& parameters = {}) {
   csf::skills::test::seed();
   ComponentHarness skill(skill_plugin().registry(), "GoToPos", parameters);
   skill.put(role_at(role, preferred));
@@ -153,11 +153,13 @@ double cross(bool coordinate) {
     return std::make_unique<ComponentHarness>(skill_plugin().registry(), "GoToPos", parameters);
   };
   std::vector<Player> players;
-  players.push_back({2, Role::active, {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0},
-                     sharing(), skill()});
-  players.push_back({3, Role::support, {0.0, -2.0, std::numbers::pi / 2},
+  players.push_back({2, Role::active, {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, sharing(), skill()});
+  players.push_back({3,
+                     Role::support,
+                     {0.0, -2.0, std::numbers::pi / 2},
                      {0.0, 2.0, std::numbers::pi / 2},
-                     sharing(), skill()});
+                     sharing(),
+                     skill()});
   std::vector<csf::model::TeamInbox> in_flight(players.size());  // arrive next cycle
   double closest = 1e9;
   for (int k = 0; k < 150; ++k) {

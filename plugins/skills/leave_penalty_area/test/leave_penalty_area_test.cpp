@@ -19,10 +19,10 @@
 namespace {
 
 using csf::model::MotionCommand;
-using csf::model::SkillOutbox;
 using csf::model::Pose2D;
 using csf::model::Role;
 using csf::model::RoleState;
+using csf::model::SkillOutbox;
 using csf::model::TeamPaths;
 using csf::sim::End;
 using csf::skills::test::drive;

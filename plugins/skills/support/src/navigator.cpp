@@ -102,8 +102,8 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
     out.advice = planning::coordinate(own, teammates, config_.coordination);
   }
   out.command = follower_.step(pose, path, out.advice.speed_scale);
-  out.arrived = follower_.arrived() || (path.empty() && (start - out.goal).norm() <
-                                                            config_.follower.goal_tolerance);
+  out.arrived = follower_.arrived() ||
+                (path.empty() && (start - out.goal).norm() < config_.follower.goal_tolerance);
   if (out.arrived && request.heading) {
     // At the target: turn on the spot to the requested heading.
     const double error = model::normalize_angle(*request.heading - pose.theta);

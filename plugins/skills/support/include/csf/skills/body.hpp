@@ -36,8 +36,8 @@ inline Eigen::Vector2d in_robot_frame(const model::Pose2D& robot, const Eigen::V
 
 /// Whether the ball centre is between the flippers: in front of the plate, no farther than the
 /// capture depth (plus `tolerance`), and within the mouth.
-inline bool ball_in_mouth(const Body& body, const model::Pose2D& robot,
-                          const Eigen::Vector2d& ball, double tolerance = 0.0) {
+inline bool ball_in_mouth(const Body& body, const model::Pose2D& robot, const Eigen::Vector2d& ball,
+                          double tolerance = 0.0) {
   const Eigen::Vector2d b = in_robot_frame(robot, ball);
   return b.x() >= body.plate_x() - tolerance &&
          b.x() <= body.plate_x() + body.capture_depth + tolerance &&

@@ -55,7 +55,7 @@ struct NavigationStep {
   model::MotionCommand command;  // stop unless there is a path
   planning::Update update = planning::Update::failed;
   std::optional<planning::PlanError> error;
-  planning::CoordinationAdvice advice;  // speed_scale 1 without coordination
+  planning::CoordinationAdvice advice;             // speed_scale 1 without coordination
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // the target, or the free point used for it
   bool arrived = false;                            // at the goal (and the heading, if any)
   // The path from the robot's position, as teammates should hear it; empty after a failure.

@@ -64,6 +64,8 @@ inline model::WorldModel world_of(const model::Pose2D& self, std::uint8_t self_n
 
 /// OMPL's seed is process-wide and only counts before the first sampling run; ctest runs each
 /// test in its own process, so seeding at the start of every test makes each one repeatable.
-inline void seed() { planning::seed_sampling(20020101); }
+inline void seed() {
+  planning::seed_sampling(20020101);
+}
 
 }  // namespace csf::skills::test
