@@ -1,17 +1,20 @@
 // PassBall (paper V-B): a supporter waits for the ball where it can score directly; the ball
 // owner "decides whether to pass the ball (PassBall) or to try to score a goal by itself". The
-// receiver is, for now, the teammate closest to the opponent goal that is not the goalkeeper
-// (shirt number 1) — the rule needs no role information; once WaitForPass announces who waits,
-// that teammate should be taken instead. The robot turns with the ball until its heading points
-// at the receiver and kicks (normally: a pass, not a shot) once aligned and the line to the
-// receiver is free; a blocked line keeps the ball (docs/skills_group_b.md).
+// receiver is the teammate that signals it waits (WaitForPass's pass request in the team inbox,
+// within the last `request_timeout`); without one, the teammate closest to the opponent goal
+// that is not the goalkeeper (shirt number 1). The robot turns with the ball until its heading
+// points at the receiver and kicks (normally: a pass, not a shot) once aligned and the line to
+// the receiver is free; a blocked line keeps the ball (docs/skills_ball.md).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include <csf/fields/geometry_sight.hpp>
 #include <csf/model/motion.hpp>
+#include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
 #include <csf/skills/ball_play/aiming.hpp>
@@ -32,15 +35,20 @@ class PassBall final : public csf::Skill {
  public:
   static csf::ComponentSpec describe() {
     csf::ComponentSpec spec("PassBall", csf::ComponentKind::skill);
-    spec.summary("Turns with the ball to the teammate nearest the opponent goal and passes");
+    spec.summary("Turns with the ball to the teammate waiting for a pass and passes");
     csf::skills::declare_field_parameter(spec);
     spec.parameter(ParameterSpec::real("max_omega", 1.5, "rad/s", "turn rate with the ball")
                        .range(0.1, 3.0))
         .parameter(
             ParameterSpec::real("aim_error", 0.15, "m", "allowed miss at the receiver when kicking")
-                .range(0.02, 0.5));
+                .range(0.02, 0.5))
+        .parameter(ParameterSpec::real("request_timeout", 0.5, "s",
+                                       "a teammate's pass request is this long valid")
+                       .range(0.1, 10));
     bp::declare_kick_parameter(spec, "kick", "normal", "kick strength of the pass");
-    return spec.requires_<csf::model::WorldModel>().provides<MotionCommand>();
+    return spec.requires_<csf::model::WorldModel>()
+        .requires_<csf::model::TeamInbox>()
+        .provides<MotionCommand>();
   }
 
   void configure(const csf::Parameters& p) override {
@@ -49,6 +57,7 @@ class PassBall final : public csf::Skill {
     aim_.max_omega = p.real("max_omega");
     aim_error_ = p.real("aim_error");
     kick_ = bp::kick_of(p, "kick");
+    request_timeout_ = p.real("request_timeout");
   }
 
   void start(csf::Context& context) override {
@@ -56,6 +65,16 @@ class PassBall final : public csf::Skill {
   }
 
   void tick(csf::Context& context) override {
+    for (const auto& m : context.read<csf::model::TeamInbox>().messages) {
+      if (m.pass_request && m.header.sender != kGoalkeeperNumber &&
+          m.header.sender != csf::model::kGlobalIntegrator) {
+        requests_[m.header.sender] = {m.pass_request->position, context.now()};
+      }
+    }
+    std::erase_if(requests_, [&](const auto& r) {
+      return std::chrono::duration<double>(context.now() - r.second.second).count() >
+             request_timeout_;
+    });
     const bp::Situation s = bp::situation_of(context.read<csf::model::WorldModel>(), body_);
     last_ = command_for(s);
     context.write<MotionCommand>() = last_;
@@ -78,8 +97,23 @@ class PassBall final : public csf::Skill {
     return bp::kick_when_aligned(a, s.held && free, kick_);
   }
 
-  // The teammate closest to the opponent goal, the goalkeeper left out.
+  // The teammate waiting for a pass (the latest request); otherwise the one closest to the
+  // opponent goal, the goalkeeper left out.
   std::optional<bp::Teammate> receiver_of(const bp::Situation& s) const {
+    const std::pair<Eigen::Vector2d, csf::TimePoint>* latest = nullptr;
+    std::uint8_t waiting = 0;
+    for (const auto& [number, request] : requests_) {
+      if (latest == nullptr || request.second > latest->second) {
+        latest = &request;
+        waiting = number;
+      }
+    }
+    if (latest != nullptr) {
+      for (const bp::Teammate& t : s.teammates) {
+        if (t.number == waiting) return t;
+      }
+      return bp::Teammate{waiting, {latest->first, 0.31}};  // not seen: where it said it waits
+    }
     std::optional<bp::Teammate> best;
     for (const bp::Teammate& t : s.teammates) {
       if (t.number == kGoalkeeperNumber) continue;
@@ -94,6 +128,8 @@ class PassBall final : public csf::Skill {
   bp::AimConfig aim_;
   double aim_error_ = 0.15;
   csf::model::Kick kick_ = csf::model::Kick::normal;
+  double request_timeout_ = 0.5;
+  std::map<std::uint8_t, std::pair<Eigen::Vector2d, csf::TimePoint>> requests_;
   MotionCommand last_;
 };
 

@@ -9,6 +9,7 @@
 
 #include <csf/error.hpp>
 #include <csf/fields/geometry.hpp>
+#include <csf/model/team_message.hpp>
 #include <csf/skills/ball_play/test/closed_loop.hpp>
 #include <csf/testing/harness.hpp>
 
@@ -54,6 +55,24 @@ TEST(PassBall, PassesToTheTeammateNearestTheOpponentGoal) {
   for (std::size_t k = 0; k + 1 < loop.commands.size(); ++k) {
     EXPECT_EQ(loop.commands[k].kick, csf::model::Kick::none);
   }
+}
+
+TEST(PassBall, PassesToTheTeammateThatSignalsItWaits) {
+  ComponentHarness skill(plugin().registry(), "PassBall");
+  const Pose2D start{0.0, 0.0, 0.0};
+  ClosedLoop loop{skill, start, ScriptedBall::held_by(start)};
+  const Eigen::Vector2d waiting{1.0, 1.5};  // number 3, farther from the goal than number 4
+  loop.teammates = {{{waiting.x(), waiting.y(), 0.0}, 3}, {{2.0, -1.0, 2.0}, 4}};
+  csf::model::TeamInbox inbox;
+  csf::model::TeamMessage request;
+  request.header.sender = 3;
+  request.pass_request = csf::model::PassRequest{waiting};
+  inbox.messages.push_back(request);
+  skill.put(inbox);
+  loop.run(40, true);
+  ASSERT_EQ(loop.kicks(), 1u);
+  EXPECT_LT(miss(loop.ball->kicks().front(), waiting), 0.15);
+  EXPECT_GT(loop.commands.front().omega, 0.0);  // turned left, to number 3
 }
 
 TEST(PassBall, KeepsTheBallWhileAnOpponentBlocksTheLine) {
