@@ -24,6 +24,11 @@ function(csf_add_plugin)
   endif()
 
   add_library(${ARG_NAME} MODULE ${ARG_SOURCES})
+  # One target that builds every plugin of the project (tests that load them all depend on it).
+  if(NOT TARGET csf_all_plugins)
+    add_custom_target(csf_all_plugins)
+  endif()
+  add_dependencies(csf_all_plugins ${ARG_NAME})
   target_link_libraries(${ARG_NAME} PRIVATE csf::kernel ${ARG_LINK})
   if(TARGET csf_warnings)
     target_link_libraries(${ARG_NAME} PRIVATE csf_warnings)

@@ -53,7 +53,7 @@ target_compile_definitions(cli_tests PRIVATE
   CSF_TEST_PLUGIN_DIR="${CSF_TEST_PLUGIN_DIR}"
   CSF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}")
-add_dependencies(cli_tests csf csf_test_plugins hello_skill)
+add_dependencies(cli_tests csf csf_test_plugins hello_skill csf_all_plugins)
 gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)
 
 # The installed package: install to a temporary prefix, then build and test examples/hello_skill

@@ -77,6 +77,15 @@ TEST_F(LintCli, JsonFormatIsAnArrayOfDiagnostics) {
   EXPECT_TRUE(j[0].contains("end_column"));
 }
 
+TEST_F(LintCli, TheShippedNetworksLintCleanAgainstTheShippedSkills) {
+  // Every module's skill exists as a plugin and accepts the module's params (issue 7).
+  const auto r = run(fmt::format("lint {0}/networks/field_player.ebn {0}/networks/goalkeeper.ebn "
+                                 "--plugins {1}",
+                                 CSF_SOURCE_DIR, CSF_BUILD_PLUGIN_DIR));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 files checked: 0 errors, 0 warnings"), std::string::npos) << r.out;
+}
+
 TEST_F(LintCli, PluginsCheckSkillsAndTheirParameters) {
   const auto good = write("good.ebn", kGood);
   auto r = run(fmt::format("lint --plugins {} {}", CSF_BUILD_PLUGIN_DIR, good));
