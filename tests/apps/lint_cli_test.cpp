@@ -45,7 +45,8 @@ TEST_F(LintCli, ExitStatusZeroOneAndTwo) {
   const auto bad = write("bad.ebn", "network n {\n  goal g { condition: nope; }\n}\n");
   r = run("lint " + bad);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find(bad + ":2:23: error[E002]: unknown proposition 'nope'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(bad + ":2:23: error[E002]: unknown proposition 'nope'"), std::string::npos)
+      << r.out;
 
   r = run("lint " + (dir_ / "missing.ebn").string());
   EXPECT_EQ(r.status, 2) << r.out;
@@ -54,8 +55,10 @@ TEST_F(LintCli, ExitStatusZeroOneAndTwo) {
 }
 
 TEST_F(LintCli, WarningsPassUnlessWerror) {
-  const auto warn = write("warn.ebn", "network n {\n  proposition p;\n  proposition unused;\n  goal g { condition: p; }\n"
-                                      "  module M { skill: S; effect: p 0.5; }\n}\n");
+  const auto warn =
+      write("warn.ebn",
+            "network n {\n  proposition p;\n  proposition unused;\n  goal g { condition: p; }\n"
+            "  module M { skill: S; effect: p 0.5; }\n}\n");
   EXPECT_EQ(run("lint " + warn).status, 0);
   const auto r = run("lint --werror " + warn);
   EXPECT_EQ(r.status, 1);
@@ -79,9 +82,10 @@ TEST_F(LintCli, JsonFormatIsAnArrayOfDiagnostics) {
 
 TEST_F(LintCli, TheShippedNetworksLintCleanAgainstTheShippedSkills) {
   // Every module's skill exists as a plugin and accepts the module's params (issue 7).
-  const auto r = run(fmt::format("lint {0}/networks/field_player.ebn {0}/networks/goalkeeper.ebn "
-                                 "--plugins {1}",
-                                 CSF_SOURCE_DIR, CSF_BUILD_PLUGIN_DIR));
+  const auto r =
+      run(fmt::format("lint {0}/networks/field_player.ebn {0}/networks/goalkeeper.ebn "
+                      "--plugins {1}",
+                      CSF_SOURCE_DIR, CSF_BUILD_PLUGIN_DIR));
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("2 files checked: 0 errors, 0 warnings"), std::string::npos) << r.out;
 }
@@ -101,13 +105,17 @@ TEST_F(LintCli, PluginsCheckSkillsAndTheirParameters) {
   EXPECT_EQ(r.status, 1);
   const auto j = nlohmann::json::parse(r.out);
   std::vector<std::string> messages;
-  for (const auto& d : j) messages.push_back(d["code"].get<std::string>() + " " + d["message"].get<std::string>());
-  EXPECT_EQ(messages, (std::vector<std::string>{
-                          "E007 unknown skill 'GoToPoze'; did you mean 'GoToPose'?",
-                          "E007 skill 'GoToPose' has no parameter 'k_roh'; did you mean 'k_rho'?",
-                          "E007 parameter 'max_speed' of skill 'GoToPose' is a speed (m/s), not a number with a unit",
-                          "E004 GoToPose: parameter 'k_rho' = 50 is out of range; allowed: [0.01, 10] 1/s",
-                          "E007 parameter 'allow_reverse' of skill 'GoToPose' is a boolean, not a plain number"}));
+  for (const auto& d : j)
+    messages.push_back(d["code"].get<std::string>() + " " + d["message"].get<std::string>());
+  EXPECT_EQ(
+      messages,
+      (std::vector<std::string>{
+          "E007 unknown skill 'GoToPoze'; did you mean 'GoToPose'?",
+          "E007 skill 'GoToPose' has no parameter 'k_roh'; did you mean 'k_rho'?",
+          "E007 parameter 'max_speed' of skill 'GoToPose' is a speed (m/s), not a number with a "
+          "unit",
+          "E004 GoToPose: parameter 'k_rho' = 50 is out of range; allowed: [0.01, 10] 1/s",
+          "E007 parameter 'allow_reverse' of skill 'GoToPose' is a boolean, not a plain number"}));
   // Without --plugins the skills are not checked.
   EXPECT_EQ(run("lint " + bad).status, 0);
 }
@@ -138,22 +146,30 @@ TEST_F(LintCli, EbnEvalPrintsTheDecisionAsJson) {
 
 TEST_F(LintCli, EbnEvalRefusesBadStatesClearly) {
   const auto net = write("n.ebn", kGood);
-  auto r = run(fmt::format("ebn eval {} --state {}", net, write("s1.json", R"({"propositions": {"have_bal": 1}})")));
+  auto r = run(fmt::format("ebn eval {} --state {}", net,
+                           write("s1.json", R"({"propositions": {"have_bal": 1}})")));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("the network has no proposition 'have_bal'; did you mean 'have_ball'?"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the network has no proposition 'have_bal'; did you mean 'have_ball'?"),
+            std::string::npos)
+      << r.out;
   r = run(fmt::format("ebn eval {} --state {}", net, write("s2.json", "{ not json")));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("not valid JSON"), std::string::npos) << r.out;
-  r = run(fmt::format("ebn eval {} --state {}", net, write("s3.json", R"({"propositions": {"have_ball": 3}})")));
+  r = run(fmt::format("ebn eval {} --state {}", net,
+                      write("s3.json", R"({"propositions": {"have_ball": 3}})")));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("outside [0, 1]"), std::string::npos) << r.out;
   r = run(fmt::format("ebn eval {} --state {}", net, (dir_ / "none.json").string()));
   EXPECT_EQ(r.status, 2);
-  const auto derived = write("d.ebn", "network n {\n  proposition near = ball.distance < 1 m;\n  goal g { condition: near; }\n"
-                                      "  module M { skill: S; effect: near 0.5; }\n}\n");
+  const auto derived = write(
+      "d.ebn",
+      "network n {\n  proposition near = ball.distance < 1 m;\n  goal g { condition: near; }\n"
+      "  module M { skill: S; effect: near 0.5; }\n}\n");
   r = run(fmt::format("ebn eval {} --state {}", derived, write("s4.json", R"({"features": {}})")));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("the state lacks features the network reads: ball.distance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the state lacks features the network reads: ball.distance"),
+            std::string::npos)
+      << r.out;
 }
 
 }  // namespace
