@@ -1,3 +1,5 @@
+add_subdirectory(match)
+
 # The csf command. CLI11 is slow to compile: only main.cpp includes it; each subcommand is a
 # plain function in its own file.
 add_executable(csf
@@ -12,10 +14,13 @@ add_executable(csf
   src/sim_command.cpp
   src/fuse_command.cpp
   src/fuse_pictures.cpp
-  src/field_command.cpp)
-target_link_libraries(csf PRIVATE csf::kernel csf::dsl csf::sim csf::perception csf::fields CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
+  src/field_command.cpp
+  src/match_command.cpp
+  src/report_command.cpp)
+target_link_libraries(csf PRIVATE csf::match csf::kernel csf::dsl csf::sim csf::perception csf::fields CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 # `csf field render` reads the shipped field definitions unless --definitions says otherwise.
-target_compile_definitions(csf PRIVATE CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions")
+target_compile_definitions(csf PRIVATE CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions"
+                                       CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
 set_target_properties(csf PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

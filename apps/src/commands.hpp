@@ -66,6 +66,32 @@ struct SimOptions {
 };
 int sim_command(const SimOptions& options);
 
+struct MatchCommandOptions {
+  std::filesystem::path config;  // --config; empty: defaults
+  std::optional<std::uint64_t> seed;
+  std::optional<double> seconds;  // per half
+  std::optional<int> halves;
+  std::optional<std::string> opponent;
+  std::optional<std::string> field;
+  std::filesystem::path log;  // empty: no log
+  std::vector<std::filesystem::path> plugin_dirs;
+  bool realtime = false;
+  bool watch = false;
+  bool quiet = false;
+};
+int match_command(const MatchCommandOptions& options);
+
+struct ReportOptions {
+  std::filesystem::path log;
+  OutputFormat format = OutputFormat::text;
+};
+int report_command(const ReportOptions& options);
+
+struct LogDumpOptions {
+  std::filesystem::path log;
+};
+int log_dump_command(const LogDumpOptions& options);
+
 struct FuseOptions {
   std::filesystem::path input;   // observations, JSON lines
   std::filesystem::path config;  // TOML with [ball_filter] and [player_tracker]; empty: defaults

@@ -90,6 +90,58 @@ int main(int argc, char** argv) {
   graph_cmd->add_option("-o,--output", graph.output,
                         "Write the DOT text to this file instead of stdout");
 
+  csf::app::MatchCommandOptions match;
+  std::uint64_t match_seed = 1;
+  double match_seconds = 600.0;
+  int match_halves = 2;
+  std::string match_opponent, match_field;
+  auto* match_cmd = app.add_subcommand(
+      "match",
+      "Play CS Freiburg (goalkeeper and three field players, the full plugin stack each) "
+      "against an opponent in the simulator, headless, as fast as the CPU allows; print the "
+      "progress and the score, optionally write a log (docs/match.md)");
+  match_cmd->add_option("--config", match.config, "Match configuration (TOML, docs/match.md)");
+  auto* match_seed_opt =
+      match_cmd->add_option("--seed", match_seed, "Seed of the sensor, channel and planner noise");
+  auto* match_seconds_opt =
+      match_cmd->add_option("--seconds", match_seconds, "Simulated seconds per half (default 600)")
+          ->check(CLI::Range(0.1, 86400.0));
+  auto* match_halves_opt =
+      match_cmd->add_option("--halves", match_halves, "Number of halves (default 2)")
+          ->check(CLI::Range(1, 10));
+  auto* match_opponent_opt =
+      match_cmd->add_option("--opponent", match_opponent, "rushers (default) or none")
+          ->check(CLI::IsMember({"rushers", "none"}));
+  auto* match_field_opt = match_cmd->add_option("--field", match_field, "2001 (default) or 2002")
+                              ->check(CLI::IsMember({"2001", "2002"}));
+  match_cmd->add_option("--log", match.log,
+                        "Write the match log here (JSON lines, one per cycle; docs/match.md)");
+  match_cmd->add_option("--plugins", match.plugin_dirs,
+                        "Plugin directory, searched before the default ones (repeatable)");
+  match_cmd->add_flag("--realtime", match.realtime, "Run at the speed of the wall clock");
+  match_cmd->add_flag("--watch", match.watch,
+                      "Recompile changed network files between cycles (a broken file is "
+                      "reported and the old network keeps running)");
+  match_cmd->add_flag("-q,--quiet", match.quiet, "No progress on stderr");
+
+  csf::app::ReportOptions report;
+  std::string report_format = "text";
+  auto* report_cmd = app.add_subcommand(
+      "report",
+      "Compute from a match log: score, roles (Table I), skills per role (Table II), ball "
+      "filter, localization error, real-time factor");
+  report_cmd->add_option("LOG", report.log, "Match log (csf match --log)")->required();
+  report_cmd->add_option("--format", report_format, "Output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+
+  csf::app::LogDumpOptions log_dump;
+  auto* log_cmd = app.add_subcommand("log", "Work with match logs");
+  log_cmd->require_subcommand(1);
+  auto* log_dump_cmd = log_cmd->add_subcommand(
+      "dump", "Print a match log as JSON lines (header, one line per cycle, summary)");
+  log_dump_cmd->add_option("LOG", log_dump.log, "Match log (csf match --log)")->required();
+
   csf::app::SimOptions sim;
   double sim_seconds = 0.0;
   auto* sim_cmd = app.add_subcommand(
@@ -220,6 +272,19 @@ int main(int argc, char** argv) {
     if (*seconds_opt) sim.seconds = sim_seconds;
     return csf::app::sim_command(sim);
   }
+  if (match_cmd->parsed()) {
+    if (*match_seed_opt) match.seed = match_seed;
+    if (*match_seconds_opt) match.seconds = match_seconds;
+    if (*match_halves_opt) match.halves = match_halves;
+    if (*match_opponent_opt) match.opponent = match_opponent;
+    if (*match_field_opt) match.field = match_field;
+    return csf::app::match_command(match);
+  }
+  if (report_cmd->parsed()) {
+    report.format = to_format(report_format);
+    return csf::app::report_command(report);
+  }
+  if (log_dump_cmd->parsed()) return csf::app::log_dump_command(log_dump);
   if (fuse_cmd->parsed()) return csf::app::fuse_command(fuse);
   if (eval_cmd->parsed()) return csf::app::ebn_eval_command(eval);
   if (field_render_cmd->parsed()) return csf::app::field_render_command(field_render);

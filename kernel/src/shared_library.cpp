@@ -24,7 +24,11 @@ std::shared_ptr<SharedLibrary> SharedLibrary::open(const std::filesystem::path& 
                 fmt::format("{}: not a shared library (no ELF header)", file.string()));
   }
   dlerror();
-  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: the code stays mapped after the last dlclose. Libraries a plugin uses keep
+  // objects it created in their own process-wide caches (OMPL's SelfConfig map holds the
+  // planner's validity checkers until exit); unmapping the plugin would leave them pointing at
+  // nothing and crash the process at exit.
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (handle == nullptr) {
     const char* reason = dlerror();
     throw Error(

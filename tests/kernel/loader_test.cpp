@@ -184,7 +184,9 @@ TEST(ComponentRegistry, LibraryStaysLoadedWhileAnInstanceLives) {
   EXPECT_DOUBLE_EQ(bb.get<csf::model::Pose2D>().x, 0.25);
 }
 
-TEST(ComponentRegistry, LibraryIsClosedWhenNothingUsesItAnyMore) {
+TEST(ComponentRegistry, LibraryCodeStaysMappedAfterTheLastUserIsGone) {
+  // Libraries a plugin uses may keep its objects in process-wide caches until exit (OMPL's
+  // SelfConfig): the code must outlive every handle (RTLD_NODELETE).
   const auto file = plugin_file("throwing_plugin");
   {
     csf::ComponentRegistry registry;
@@ -192,7 +194,7 @@ TEST(ComponentRegistry, LibraryIsClosedWhenNothingUsesItAnyMore) {
     auto instance = registry.instantiate("Faulty", {});
   }
   void* still = dlopen(file.c_str(), RTLD_NOW | RTLD_NOLOAD);
-  EXPECT_EQ(still, nullptr);
+  EXPECT_NE(still, nullptr);
   if (still) dlclose(still);
 }
 

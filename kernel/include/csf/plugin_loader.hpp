@@ -12,8 +12,9 @@
 
 namespace csf {
 
-/// An open shared library. Components created from it hold a shared_ptr to it, so the library
-/// is closed only when the last object it made is gone.
+/// An open shared library. Components created from it hold a shared_ptr to it, so the handle
+/// is closed only when the last object it made is gone; the code stays mapped until exit
+/// (RTLD_NODELETE, docs/plugins.md "Library lifetime").
 class CSF_API SharedLibrary {
  public:
   /// Throws csf::Error (plugin_not_a_library / plugin_open_failed) naming the file.

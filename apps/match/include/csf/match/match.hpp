@@ -1,0 +1,90 @@
+#pragma once
+// A simulated match (docs/match.md): CS Freiburg — goalkeeper and three field players, each
+// running the whole stack as plugins (simulated sensors, localization, world model, role
+// negotiation, path sharing, the behavior network and its skills), plus the off-field global
+// sensor integration — against an opponent team, refereed, as fast as the CPU allows. The
+// caller drives it one control cycle at a time and may log every cycle (csf/match/match_log.hpp).
+//
+//   csf::match::Match match(options);
+//   while (match.step()) { if (match.cycle() % 100 == 0) show(match.score()); }
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <csf/model/geometry.hpp>
+#include <csf/sim/referee.hpp>
+#include <csf/sim/team_host.hpp>
+
+namespace csf::match {
+
+struct MatchOptions {
+  std::uint64_t seed = 1;
+  double half_seconds = 600.0;  // "a game lasts 2×10 minutes" (paper, section I)
+  int halves = 2;
+  std::string opponent = "rushers";  // rushers | none (an empty opponent half, for tests)
+  std::string field = "2001";        // 2001 (walls) | 2002 (poles)
+  std::string localization = "LineLocalization";  // or MonteCarloLocalization
+  std::filesystem::path networks;  // directory with field_player.ebn and goalkeeper.ebn
+  std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
+  bool watch = false;           // recompile changed networks between cycles
+  bool bump_defense = true;     // BumpShootDefense switched on (against fast opponents)
+  double rusher_speed = 1.5;    // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
+  /// Throws csf::Error(config_invalid) naming the option.
+  void validate() const;
+};
+
+/// One own player's state after a cycle, for logs and reports.
+struct PlayerView {
+  int number = 0;  // shirt number, 1 = goalkeeper
+  model::Pose2D truth;     // where the robot was when it sensed (before the physics step)
+  model::Pose2D believed;  // its world model's own pose
+  bool localized = false;
+  std::optional<Eigen::Vector2d> ball;  // its world model's ball
+  std::string role;
+  std::array<double, 5> utility{};
+  std::string module;  // the selected module, empty if none
+  double activation = 0.0;
+};
+
+struct BallFilterCounts {
+  std::uint64_t observations = 0;  // ball observations the global integration received
+  std::uint64_t rejected = 0;      // of them, rejected by the Markov-grid outlier filter
+};
+
+class Match {
+ public:
+  /// Loads the plugins, builds world, players and referee and kicks off. Throws csf::Error for
+  /// bad options, a refused plugin, or a player that cannot be set up (naming it).
+  explicit Match(MatchOptions options);
+  ~Match();
+  Match(const Match&) = delete;
+  Match& operator=(const Match&) = delete;
+
+  /// One control cycle (100 ms of simulated time). Returns false once the match is over.
+  bool step();
+
+  bool finished() const;
+  double time() const;  // simulated seconds since the start
+  std::uint64_t cycle() const;
+  sim::Score score() const;
+  int half() const;
+  const sim::HostCycle& last_cycle() const;
+  const std::vector<PlayerView>& players() const;  // after the last step
+  std::optional<Eigen::Vector2d> global_ball() const;  // the global model's ball
+  Eigen::Vector2d true_ball() const;                   // at sensing time
+  std::vector<model::Pose2D> true_opponents() const;
+  BallFilterCounts ball_filter() const;
+  const std::vector<sim::RefereeEvent>& events() const;     // all so far
+  const std::vector<sim::RefereeEvent>& new_events() const;  // of the last step
+  std::uint64_t failures() const;  // component failures so far (every player, every cycle)
+  const std::vector<std::string>& first_failures() const;  // up to 20
+  const MatchOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace csf::match

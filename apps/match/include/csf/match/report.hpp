@@ -1,0 +1,55 @@
+#pragma once
+// What `csf report` computes from a match log (docs/match.md, "Report"): the score; the paper's
+// Table I (mean time a role was kept; mean time a role was not unique per role change) and
+// Table II (share of time each module ran, per role); the share of ball observations the
+// Markov filter rejected; the localization error; simulated seconds per wall second.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace csf::match {
+
+/// A log as read back: the header, every whole cycle line, the summary if the match ended. A
+/// last line cut short (the process was killed while writing it) is dropped and noted.
+struct MatchLogData {
+  nlohmann::json header;
+  std::vector<nlohmann::json> cycles;
+  std::optional<nlohmann::json> summary;
+  bool truncated = false;  // the last line was incomplete
+};
+
+/// Reads a log. Throws csf::Error: io if it cannot be read, config_invalid (with the line
+/// number) if it is not a csf match log or a line other than the last is not JSON.
+MatchLogData read_match_log(const std::filesystem::path& file);
+
+struct RoleFigures {
+  double kept_mean_s = 0.0;              // mean length of one player's uninterrupted holding
+  double not_unique_per_change_s = 0.0;  // time held by two or more, per change into or out of it
+  int changes = 0;
+};
+
+struct Report {
+  int own = 0, opp = 0;
+  std::map<std::string, RoleFigures> roles;  // active, strategic, support
+  // Per role (field roles and goalkeeper): module → percent of the cycles in that role.
+  std::map<std::string, std::map<std::string, double>> skills;
+  std::uint64_t ball_observations = 0, ball_rejected = 0;
+  double mean_error_m = 0.0, mean_error_deg = 0.0;
+  double duration_s = 0.0;
+  double wall_s = 0.0;
+  double realtime_factor = 0.0;
+  std::uint64_t failures = 0;
+  int own_penalty_violations = 0;
+  bool truncated = false;
+};
+
+Report compute_report(const MatchLogData& log);
+nlohmann::json to_json(const Report& report);
+std::string to_text(const Report& report);
+
+}  // namespace csf::match

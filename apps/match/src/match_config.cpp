@@ -1,0 +1,41 @@
+// The match configuration file (csf/match/match_config.hpp).
+#include "csf/match/match_config.hpp"
+
+#include <csf/toml_reader.hpp>
+
+namespace csf::match {
+
+std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
+                                             MatchOptions& options) {
+  std::vector<ConfigProblem> problems;
+  const std::string text = read_text_file(file);
+  const std::filesystem::path base = file.parent_path();
+  const MatchOptions start = options;
+  const auto read = read_toml_document<MatchOptions>(
+      text, file.string(), problems, [&](TomlReader& r, const toml::table& root, MatchOptions& o) {
+        o = start;
+        r.allow(root, "", {"seed", "seconds", "halves", "opponent", "field", "localization",
+                           "networks", "rusher_speed", "bump_defense"});
+        if (auto v = r.integer(root, "seed", "", 0, 1'000'000'000'000)) {
+          o.seed = static_cast<std::uint64_t>(*v);
+        }
+        if (auto v = r.number(root, "seconds", "", 0.1, 86400)) o.half_seconds = *v;
+        if (auto v = r.integer(root, "halves", "", 1, 10)) o.halves = static_cast<int>(*v);
+        const std::vector<std::string> opponents{"rushers", "none"};
+        if (auto v = r.choice(root, "opponent", "", opponents)) o.opponent = opponents[*v];
+        const std::vector<std::string> fields{"2001", "2002"};
+        if (auto v = r.choice(root, "field", "", fields)) o.field = fields[*v];
+        const std::vector<std::string> localizations{"LineLocalization",
+                                                     "MonteCarloLocalization"};
+        if (auto v = r.choice(root, "localization", "", localizations)) {
+          o.localization = localizations[*v];
+        }
+        if (auto v = r.string(root, "networks", "")) o.networks = base / *v;
+        if (auto v = r.number(root, "rusher_speed", "", 0.1, 3.0)) o.rusher_speed = *v;
+        if (auto v = r.value<bool>(root, "bump_defense", "", "true or false")) o.bump_defense = *v;
+      });
+  if (read) options = *read;
+  return problems;
+}
+
+}  // namespace csf::match

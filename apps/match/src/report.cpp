@@ -1,0 +1,221 @@
+// csf report's figures (csf/match/report.hpp).
+#include "csf/match/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <csf/error.hpp>
+
+#include "csf/match/match_log.hpp"
+
+namespace csf::match {
+
+using nlohmann::json;
+
+MatchLogData read_match_log(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(ErrorCode::io, "cannot read the match log " + file.string());
+  MatchLogData out;
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  if (lines.empty()) throw Error(ErrorCode::config_invalid, file.string() + ": empty log");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    json j = json::parse(lines[i], nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+      if (i + 1 == lines.size() && i > 0) {  // killed while writing the last line
+        out.truncated = true;
+        break;
+      }
+      throw Error(ErrorCode::config_invalid,
+                  fmt::format("{}:{}: not a JSON object: a csf match log has one per line",
+                              file.string(), i + 1));
+    }
+    if (i == 0) {
+      if (j.value("format", "") != kLogFormat) {
+        throw Error(ErrorCode::config_invalid,
+                    fmt::format("{}:1: not a csf match log (no \"format\": \"{}\")", file.string(),
+                                kLogFormat));
+      }
+      if (j.value("version", 0) != kLogVersion) {
+        throw Error(ErrorCode::config_invalid,
+                    fmt::format("{}:1: log version {} (this csf reads version {})", file.string(),
+                                j.value("version", 0), kLogVersion));
+      }
+      out.header = std::move(j);
+    } else if (j.contains("summary")) {
+      out.summary = std::move(j);
+    } else {
+      out.cycles.push_back(std::move(j));
+    }
+  }
+  return out;
+}
+
+Report compute_report(const MatchLogData& log) {
+  Report r;
+  r.truncated = log.truncated;
+  const double period = log.header.value("period_s", 0.1);
+  const int goalkeeper = log.header.value("goalkeeper", 1);
+  // Per field player: its role in the previous cycle and since when it held it.
+  struct Holding {
+    std::string role;
+    int cycles = 0;
+  };
+  std::map<int, Holding> holding;
+  std::map<std::string, std::vector<int>> kept;    // role → lengths (cycles) of holdings
+  std::map<std::string, int> duplicated;           // role → cycles held by two or more
+  std::map<std::string, std::map<std::string, int>> module_cycles;
+  std::map<std::string, int> role_cycles;
+  double error_sum = 0.0, heading_sum = 0.0;
+  long error_n = 0;
+  for (const json& c : log.cycles) {
+    std::map<std::string, int> holders;
+    for (const json& p : c.at("players")) {
+      const int number = p.at("number").get<int>();
+      const std::string role = p.at("role").get<std::string>();
+      const std::string module = p.at("module").get<std::string>();
+      ++role_cycles[role];
+      ++module_cycles[role][module.empty() ? "(none)" : module];
+      if (number != goalkeeper) {
+        ++holders[role];
+        Holding& h = holding[number];
+        if (h.cycles > 0 && h.role != role) {
+          kept[h.role].push_back(h.cycles);
+          ++r.roles[h.role].changes;
+          ++r.roles[role].changes;
+          h.cycles = 0;
+        }
+        h.role = role;
+        ++h.cycles;
+      }
+      if (p.at("localized").get<bool>()) {
+        const auto& t = p.at("truth");
+        const auto& b = p.at("pose");
+        error_sum += std::hypot(t[0].get<double>() - b[0].get<double>(),
+                                t[1].get<double>() - b[1].get<double>());
+        double dh = std::remainder(t[2].get<double>() - b[2].get<double>(), 2 * std::numbers::pi);
+        heading_sum += std::abs(dh);
+        ++error_n;
+      }
+    }
+    for (const auto& [role, n] : holders) {
+      if (n > 1) ++duplicated[role];
+    }
+    for (const json& e : c.at("events")) {
+      if (e.value("kind", "") == "penalty_area_violation" && e.value("team", "") == "own") {
+        ++r.own_penalty_violations;
+      }
+    }
+    r.failures += c.at("failures").size();
+  }
+  for (const auto& [number, h] : holding) {
+    if (h.cycles > 0) kept[h.role].push_back(h.cycles);
+  }
+  for (const char* role : {"active", "strategic", "support"}) {
+    RoleFigures& f = r.roles[role];
+    const auto& lengths = kept[role];
+    if (!lengths.empty()) {
+      double sum = 0.0;
+      for (int n : lengths) sum += n;
+      f.kept_mean_s = sum / static_cast<double>(lengths.size()) * period;
+    }
+    f.not_unique_per_change_s =
+        f.changes > 0 ? duplicated[role] * period / static_cast<double>(f.changes) : 0.0;
+  }
+  for (const auto& [role, modules] : module_cycles) {
+    for (const auto& [module, n] : modules) {
+      r.skills[role][module] = 100.0 * n / std::max(1, role_cycles[role]);
+    }
+  }
+  if (!log.cycles.empty()) {
+    const json& last = log.cycles.back();
+    r.own = last.at("score")[0].get<int>();
+    r.opp = last.at("score")[1].get<int>();
+    r.ball_observations = last.at("ball_filter").at("observations").get<std::uint64_t>();
+    r.ball_rejected = last.at("ball_filter").at("rejected").get<std::uint64_t>();
+    r.duration_s = last.at("t").get<double>() + period;
+    r.wall_s = last.at("wall_s").get<double>();
+  }
+  if (log.summary) {
+    r.own = log.summary->at("score")[0].get<int>();
+    r.opp = log.summary->at("score")[1].get<int>();
+    r.wall_s = log.summary->at("wall_s").get<double>();
+  }
+  r.realtime_factor = r.wall_s > 0.0 ? r.duration_s / r.wall_s : 0.0;
+  if (error_n > 0) {
+    r.mean_error_m = error_sum / static_cast<double>(error_n);
+    r.mean_error_deg = heading_sum / static_cast<double>(error_n) * 180.0 / std::numbers::pi;
+  }
+  return r;
+}
+
+json to_json(const Report& r) {
+  json roles = json::object();
+  for (const auto& [role, f] : r.roles) {
+    roles[role] = {{"kept_mean_s", f.kept_mean_s},
+                   {"not_unique_per_change_s", f.not_unique_per_change_s},
+                   {"changes", f.changes}};
+  }
+  const double rejected_percent =
+      r.ball_observations > 0 ? 100.0 * static_cast<double>(r.ball_rejected) /
+                                    static_cast<double>(r.ball_observations)
+                              : 0.0;
+  return {{"score", {{"own", r.own}, {"opp", r.opp}}},
+          {"roles", roles},
+          {"skills", r.skills},
+          {"ball_filter",
+           {{"observations", r.ball_observations},
+            {"rejected", r.ball_rejected},
+            {"rejected_percent", rejected_percent}}},
+          {"localization", {{"mean_error_m", r.mean_error_m}, {"mean_error_deg", r.mean_error_deg}}},
+          {"duration_s", r.duration_s},
+          {"realtime_factor", r.realtime_factor},
+          {"failures", r.failures},
+          {"own_penalty_area_violations", r.own_penalty_violations},
+          {"truncated", r.truncated}};
+}
+
+std::string to_text(const Report& r) {
+  std::string out = fmt::format("score {}:{} (CS Freiburg : opponent) after {:.1f} s", r.own,
+                                r.opp, r.duration_s);
+  if (r.truncated) out += " (the log ends early: the last line was cut off)";
+  out += fmt::format("\nsimulated {:.1f} s in {:.1f} s wall time: {:.1f}× real time\n",
+                     r.duration_s, r.wall_s, r.realtime_factor);
+  out += "\nTable I — roles (paper, RoboCup 2001: kept 5.4 / 5.7 / 8.1 s, not unique 0.106 / "
+         "0.076 / 0.075 s for active / strategic / support)\n";
+  out += fmt::format("  {:<10} {:>12} {:>26} {:>8}\n", "role", "kept (s)",
+                     "not unique per change (s)", "changes");
+  for (const char* role : {"active", "strategic", "support"}) {
+    const auto it = r.roles.find(role);
+    if (it == r.roles.end()) continue;
+    out += fmt::format("  {:<10} {:>12.1f} {:>26.2f} {:>8}\n", role, it->second.kept_mean_s,
+                       it->second.not_unique_per_change_s, it->second.changes);
+  }
+  out += "\nTable II — share of time per module and role (%)\n";
+  for (const auto& [role, modules] : r.skills) {
+    out += fmt::format("  {}:", role);
+    std::vector<std::pair<double, std::string>> sorted;
+    for (const auto& [m, p] : modules) sorted.emplace_back(-p, m);
+    std::sort(sorted.begin(), sorted.end());
+    for (const auto& [p, m] : sorted) out += fmt::format(" {} {:.0f}", m, -p);
+    out += "\n";
+  }
+  const double rejected = r.ball_observations > 0
+                              ? 100.0 * static_cast<double>(r.ball_rejected) /
+                                    static_cast<double>(r.ball_observations)
+                              : 0.0;
+  out += fmt::format(
+      "\nball observations: {}, rejected by the Markov filter: {} ({:.2f} %; paper 0.8 %)\n",
+      r.ball_observations, r.ball_rejected, rejected);
+  out += fmt::format("localization error: {:.3f} m, {:.2f}° (mean over localized players)\n",
+                     r.mean_error_m, r.mean_error_deg);
+  out += fmt::format("component failures: {}; 10-second violations by CS Freiburg: {}\n",
+                     r.failures, r.own_penalty_violations);
+  return out;
+}
+
+}  // namespace csf::match
