@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The newcomer's first command: install what is needed, build, and run the main job.
-# For now the main job lists every plugin the build made, checks the example configuration, lints
-# the shipped behavior networks and plays the simulator's kick-off scenario with scripted robots
-# (truth and pictures in build/run/); once matches exist (see the issues), it plays one.
+# The newcomer's first command: install what is needed, build, and run the main job: play a
+# short match of CS Freiburg against the rushers and print its report (log in build/run/). On the
+# way it shows the plugins, checks the example configuration and lints the shipped networks
+# against the skill plugins.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,12 +13,14 @@ csf=build/default/bin/csf
 
 "$csf" --version
 echo
-"$csf" plugins
+"$csf" plugins | head -n 20
+echo "... (csf plugins lists them all)"
 echo
 "$csf" config check examples/config/hello.toml
 echo
-"$csf" lint --werror networks/*.ebn
+"$csf" lint --werror networks/field_player.ebn networks/goalkeeper.ebn --plugins build/default/plugins
 echo
 mkdir -p build/run
-"$csf" sim --scenario sim/scenarios/kickoff_4v4.toml --seed 1 --truth build/run/kickoff.jsonl \
-  --render build/run/kickoff
+"$csf" match --seconds 60 --halves 2 --seed 1 --log build/run/match.log
+echo
+"$csf" report build/run/match.log

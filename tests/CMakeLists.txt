@@ -45,7 +45,8 @@ gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 # The csf command, run as a user runs it.
 add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp
   apps/fuse_cli_test.cpp
-  apps/field_cli_test.cpp)
+  apps/field_cli_test.cpp
+  apps/match_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE csf::sim GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
@@ -133,3 +134,12 @@ gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOU
 include(fields/geometry.cmake)
 include(fields/potential.cmake)
 add_subdirectory(planning)
+
+# Whole matches (apps/match): the team with the full plugin stack against the rushers, the log
+# and the report.
+add_executable(match_tests match/match_test.cpp)
+target_link_libraries(match_tests PRIVATE csf::match GTest::gtest_main csf_warnings)
+target_compile_definitions(match_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}"
+                                               CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
+add_dependencies(match_tests csf_all_plugins)
+gtest_discover_tests(match_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)

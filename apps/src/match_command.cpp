@@ -17,7 +17,9 @@ namespace csf::app {
 
 namespace {
 
-std::string score_text(const sim::Score& s) { return fmt::format("{}:{}", s.own, s.opponent); }
+std::string score_text(const sim::Score& s) {
+  return fmt::format("{}:{}", s.own, s.opponent);
+}
 
 }  // namespace
 
@@ -76,15 +78,15 @@ int match_command(const MatchCommandOptions& cli) {
         }
       }
       if (cli.realtime) {
-        std::this_thread::sleep_until(wall_start +
-                                      std::chrono::duration<double>(m.time()));
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(m.time()));
       }
     }
     if (log) log->finish(m, wall());
-    fmt::print("score {} (CS Freiburg : {}) after {:.0f} s simulated in {:.1f} s ({:.1f}× real "
-               "time); {} component failures\n",
-               score_text(m.score()), options.opponent, m.time(), wall(),
-               m.time() / std::max(1e-9, wall()), m.failures());
+    fmt::print(
+        "score {} (CS Freiburg : {}) after {:.0f} s simulated in {:.1f} s ({:.1f}× real "
+        "time); {} component failures\n",
+        score_text(m.score()), options.opponent, m.time(), wall(),
+        m.time() / std::max(1e-9, wall()), m.failures());
     for (const auto& f : m.first_failures()) fmt::print(stderr, "  failure: {}\n", f);
     if (log) fmt::print("log written to {}\n", log->file().string());
     return 0;

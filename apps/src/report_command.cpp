@@ -33,8 +33,9 @@ int log_dump_command(const LogDumpOptions& options) {
     for (const auto& c : log.cycles) fmt::print("{}\n", c.dump());
     if (log.summary) fmt::print("{}\n", log.summary->dump());
     if (log.truncated) {
-      fmt::print(stderr, "csf log dump: the last line of {} was cut off (the match was killed); "
-                         "everything before it is printed\n",
+      fmt::print(stderr,
+                 "csf log dump: the last line of {} was cut off (the match was killed); "
+                 "everything before it is printed\n",
                  options.log.string());
     }
     return 0;

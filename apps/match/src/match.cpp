@@ -202,7 +202,8 @@ bool Match::step() {
   if (m.referee->finished()) return false;
   // The opponents act on the world as it is now; the own players sense it in host.step().
   const auto commands = rusher_commands(*m.world, m.rushers, m.rusher_config);
-  for (std::size_t k = 0; k < m.rushers.size(); ++k) m.world->set_command(m.rushers[k], commands[k]);
+  for (std::size_t k = 0; k < m.rushers.size(); ++k)
+    m.world->set_command(m.rushers[k], commands[k]);
   std::vector<model::Pose2D> sensed;
   for (int i = 0; i < kTeamSize; ++i) sensed.push_back(m.world->robot(i).pose);
   const sim::BallState b = m.world->ball();
@@ -241,20 +242,48 @@ void Match::Impl::observe_players(const std::vector<model::Pose2D>& sensed) {
   }
 }
 
-bool Match::finished() const { return impl_->referee->finished(); }
-double Match::time() const { return impl_->world->time(); }
-std::uint64_t Match::cycle() const { return impl_->host->cycles(); }
-sim::Score Match::score() const { return impl_->referee->score(); }
-int Match::half() const { return impl_->referee->half(); }
-const sim::HostCycle& Match::last_cycle() const { return impl_->last; }
-const std::vector<PlayerView>& Match::players() const { return impl_->views; }
-Eigen::Vector2d Match::true_ball() const { return impl_->ball_at_sensing; }
-std::vector<model::Pose2D> Match::true_opponents() const { return impl_->opponents_at_sensing; }
-const std::vector<sim::RefereeEvent>& Match::events() const { return impl_->referee->events(); }
-const std::vector<sim::RefereeEvent>& Match::new_events() const { return impl_->new_events; }
-std::uint64_t Match::failures() const { return impl_->failures; }
-const std::vector<std::string>& Match::first_failures() const { return impl_->first_failures; }
-const MatchOptions& Match::options() const { return impl_->options; }
+bool Match::finished() const {
+  return impl_->referee->finished();
+}
+double Match::time() const {
+  return impl_->world->time();
+}
+std::uint64_t Match::cycle() const {
+  return impl_->host->cycles();
+}
+sim::Score Match::score() const {
+  return impl_->referee->score();
+}
+int Match::half() const {
+  return impl_->referee->half();
+}
+const sim::HostCycle& Match::last_cycle() const {
+  return impl_->last;
+}
+const std::vector<PlayerView>& Match::players() const {
+  return impl_->views;
+}
+Eigen::Vector2d Match::true_ball() const {
+  return impl_->ball_at_sensing;
+}
+std::vector<model::Pose2D> Match::true_opponents() const {
+  return impl_->opponents_at_sensing;
+}
+const std::vector<sim::RefereeEvent>& Match::events() const {
+  return impl_->referee->events();
+}
+const std::vector<sim::RefereeEvent>& Match::new_events() const {
+  return impl_->new_events;
+}
+std::uint64_t Match::failures() const {
+  return impl_->failures;
+}
+const std::vector<std::string>& Match::first_failures() const {
+  return impl_->first_failures;
+}
+const MatchOptions& Match::options() const {
+  return impl_->options;
+}
 
 std::optional<Eigen::Vector2d> Match::global_ball() const {
   const auto& board = impl_->host->player({0, model::kGlobalIntegrator}).blackboard();

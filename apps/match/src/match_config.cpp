@@ -14,8 +14,9 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
   const auto read = read_toml_document<MatchOptions>(
       text, file.string(), problems, [&](TomlReader& r, const toml::table& root, MatchOptions& o) {
         o = start;
-        r.allow(root, "", {"seed", "seconds", "halves", "opponent", "field", "localization",
-                           "networks", "rusher_speed", "bump_defense"});
+        r.allow(root, "",
+                {"seed", "seconds", "halves", "opponent", "field", "localization", "networks",
+                 "rusher_speed", "bump_defense"});
         if (auto v = r.integer(root, "seed", "", 0, 1'000'000'000'000)) {
           o.seed = static_cast<std::uint64_t>(*v);
         }
@@ -25,8 +26,7 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
         if (auto v = r.choice(root, "opponent", "", opponents)) o.opponent = opponents[*v];
         const std::vector<std::string> fields{"2001", "2002"};
         if (auto v = r.choice(root, "field", "", fields)) o.field = fields[*v];
-        const std::vector<std::string> localizations{"LineLocalization",
-                                                     "MonteCarloLocalization"};
+        const std::vector<std::string> localizations{"LineLocalization", "MonteCarloLocalization"};
         if (auto v = r.choice(root, "localization", "", localizations)) {
           o.localization = localizations[*v];
         }

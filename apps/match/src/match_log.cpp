@@ -12,8 +12,12 @@ namespace {
 
 using nlohmann::json;
 
-json pose(const model::Pose2D& p) { return json::array({p.x, p.y, p.theta}); }
-json point(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
+json pose(const model::Pose2D& p) {
+  return json::array({p.x, p.y, p.theta});
+}
+json point(const Eigen::Vector2d& p) {
+  return json::array({p.x(), p.y()});
+}
 
 json events(const std::vector<sim::RefereeEvent>& list) {
   json out = json::array();
@@ -32,19 +36,20 @@ MatchLog::MatchLog(const std::filesystem::path& file, const Match& match)
     : file_(file), out_(file, std::ios::trunc) {
   if (!out_) throw Error(ErrorCode::io, "cannot write the match log " + file.string());
   const MatchOptions& o = match.options();
-  line(json{{"format", kLogFormat},
-            {"version", kLogVersion},
-            {"csf", CSF_VERSION},
-            {"seed", o.seed},
-            {"field", o.field},
-            {"opponent", o.opponent},
-            {"half_seconds", o.half_seconds},
-            {"halves", o.halves},
-            {"localization", o.localization},
-            {"period_s", 0.1},
-            {"players", json::array({1, 2, 3, 4})},
-            {"goalkeeper", 1}}
-           .dump());
+  line(json{
+      {"format", kLogFormat},
+      {"version", kLogVersion},
+      {"csf", CSF_VERSION},
+      {"seed", o.seed},
+      {"field", o.field},
+      {"opponent", o.opponent},
+      {"half_seconds", o.half_seconds},
+      {"halves", o.halves},
+      {"localization", o.localization},
+      {"period_s", 0.1},
+      {"players", json::array({1, 2, 3, 4})},
+      {"goalkeeper",
+       1}}.dump());
 }
 
 void MatchLog::cycle(const Match& match, double wall_s) {

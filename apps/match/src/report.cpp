@@ -66,8 +66,8 @@ Report compute_report(const MatchLogData& log) {
     int cycles = 0;
   };
   std::map<int, Holding> holding;
-  std::map<std::string, std::vector<int>> kept;    // role → lengths (cycles) of holdings
-  std::map<std::string, int> duplicated;           // role → cycles held by two or more
+  std::map<std::string, std::vector<int>> kept;  // role → lengths (cycles) of holdings
+  std::map<std::string, int> duplicated;         // role → cycles held by two or more
   std::map<std::string, std::map<std::string, int>> module_cycles;
   std::map<std::string, int> role_cycles;
   double error_sum = 0.0, heading_sum = 0.0;
@@ -161,32 +161,34 @@ json to_json(const Report& r) {
                    {"changes", f.changes}};
   }
   const double rejected_percent =
-      r.ball_observations > 0 ? 100.0 * static_cast<double>(r.ball_rejected) /
-                                    static_cast<double>(r.ball_observations)
-                              : 0.0;
-  return {{"score", {{"own", r.own}, {"opp", r.opp}}},
-          {"roles", roles},
-          {"skills", r.skills},
-          {"ball_filter",
-           {{"observations", r.ball_observations},
-            {"rejected", r.ball_rejected},
-            {"rejected_percent", rejected_percent}}},
-          {"localization", {{"mean_error_m", r.mean_error_m}, {"mean_error_deg", r.mean_error_deg}}},
-          {"duration_s", r.duration_s},
-          {"realtime_factor", r.realtime_factor},
-          {"failures", r.failures},
-          {"own_penalty_area_violations", r.own_penalty_violations},
-          {"truncated", r.truncated}};
+      r.ball_observations > 0
+          ? 100.0 * static_cast<double>(r.ball_rejected) / static_cast<double>(r.ball_observations)
+          : 0.0;
+  return {
+      {"score", {{"own", r.own}, {"opp", r.opp}}},
+      {"roles", roles},
+      {"skills", r.skills},
+      {"ball_filter",
+       {{"observations", r.ball_observations},
+        {"rejected", r.ball_rejected},
+        {"rejected_percent", rejected_percent}}},
+      {"localization", {{"mean_error_m", r.mean_error_m}, {"mean_error_deg", r.mean_error_deg}}},
+      {"duration_s", r.duration_s},
+      {"realtime_factor", r.realtime_factor},
+      {"failures", r.failures},
+      {"own_penalty_area_violations", r.own_penalty_violations},
+      {"truncated", r.truncated}};
 }
 
 std::string to_text(const Report& r) {
-  std::string out = fmt::format("score {}:{} (CS Freiburg : opponent) after {:.1f} s", r.own,
-                                r.opp, r.duration_s);
+  std::string out = fmt::format("score {}:{} (CS Freiburg : opponent) after {:.1f} s", r.own, r.opp,
+                                r.duration_s);
   if (r.truncated) out += " (the log ends early: the last line was cut off)";
   out += fmt::format("\nsimulated {:.1f} s in {:.1f} s wall time: {:.1f}× real time\n",
                      r.duration_s, r.wall_s, r.realtime_factor);
-  out += "\nTable I — roles (paper, RoboCup 2001: kept 5.4 / 5.7 / 8.1 s, not unique 0.106 / "
-         "0.076 / 0.075 s for active / strategic / support)\n";
+  out +=
+      "\nTable I — roles (paper, RoboCup 2001: kept 5.4 / 5.7 / 8.1 s, not unique 0.106 / "
+      "0.076 / 0.075 s for active / strategic / support)\n";
   out += fmt::format("  {:<10} {:>12} {:>26} {:>8}\n", "role", "kept (s)",
                      "not unique per change (s)", "changes");
   for (const char* role : {"active", "strategic", "support"}) {
@@ -204,10 +206,9 @@ std::string to_text(const Report& r) {
     for (const auto& [p, m] : sorted) out += fmt::format(" {} {:.0f}", m, -p);
     out += "\n";
   }
-  const double rejected = r.ball_observations > 0
-                              ? 100.0 * static_cast<double>(r.ball_rejected) /
-                                    static_cast<double>(r.ball_observations)
-                              : 0.0;
+  const double rejected = r.ball_observations > 0 ? 100.0 * static_cast<double>(r.ball_rejected) /
+                                                        static_cast<double>(r.ball_observations)
+                                                  : 0.0;
   out += fmt::format(
       "\nball observations: {}, rejected by the Markov filter: {} ({:.2f} %; paper 0.8 %)\n",
       r.ball_observations, r.ball_rejected, rejected);

@@ -14,11 +14,11 @@
 namespace csf::match {
 
 struct RusherConfig {
-  double speed = 1.5;          // m/s, translational (omnidirectional)
-  double behind_ball = 0.35;   // m, the approach spot behind the ball
-  double gain = 2.5;           // 1/s, position error to speed
-  double turn_gain = 3.0;      // 1/s, heading error to ω
-  double kick_angle = 0.35;    // rad, the goal within this of the heading: kick
+  double speed = 1.5;         // m/s, translational (omnidirectional)
+  double behind_ball = 0.35;  // m, the approach spot behind the ball
+  double gain = 2.5;          // 1/s, position error to speed
+  double turn_gain = 3.0;     // 1/s, heading error to ω
+  double kick_angle = 0.35;   // rad, the goal within this of the heading: kick
 };
 
 /// The commands of the rushers (robot indices of the world) for this cycle.

@@ -30,16 +30,12 @@ class GoToBall final : public csf::Skill {
   static csf::ComponentSpec describe() {
     csf::ComponentSpec spec("GoToBall", csf::ComponentKind::skill);
     spec.summary("Drives on a collision-free path to a spot behind the ball, facing the ball");
-    csf::skills::declare_navigation_parameters(spec, 1.0);
+    csf::skills::declare_navigating_skill(spec, 1.0);
     spec.parameter(csf::ParameterSpec::real("behind_ball", 0.4, "m",
                                             "distance of the spot behind the ball centre, on "
                                             "the line from the opponent goal through the ball")
                        .range(0.35, 2.0));
-    return spec.requires_<csf::model::WorldModel>()
-        .requires_<csf::model::RoleState>()
-        .requires_<csf::model::TeamPaths>()
-        .provides<csf::model::MotionCommand>()
-        .provides<csf::model::SkillOutbox>();
+    return spec;
   }
 
   void configure(const csf::Parameters& p) override {

@@ -18,14 +18,10 @@ class GoToPos final : public csf::Skill {
   static csf::ComponentSpec describe() {
     csf::ComponentSpec spec("GoToPos", csf::ComponentKind::skill);
     spec.summary("Drives on a collision-free, coordinated path to the role's preferred pose");
-    csf::skills::declare_navigation_parameters(spec, 0.8);
+    csf::skills::declare_navigating_skill(spec, 0.8);
     spec.parameter(csf::ParameterSpec::boolean("face_heading", true,
                                                "turn to the preferred pose's heading there"));
-    return spec.requires_<csf::model::WorldModel>()
-        .requires_<csf::model::RoleState>()
-        .requires_<csf::model::TeamPaths>()
-        .provides<csf::model::MotionCommand>()
-        .provides<csf::model::SkillOutbox>();
+    return spec;
   }
 
   void configure(const csf::Parameters& p) override {

@@ -26,16 +26,12 @@ class LeavePenaltyArea final : public csf::Skill {
   static csf::ComponentSpec describe() {
     csf::ComponentSpec spec("LeavePenaltyArea", csf::ComponentKind::skill);
     spec.summary("Leaves the penalty area it is in on a collision-free path");
-    csf::skills::declare_navigation_parameters(spec, 0.8);
+    csf::skills::declare_navigating_skill(spec, 0.8);
     spec.parameter(csf::ParameterSpec::real("margin", 0.15, "m",
                                             "gap between the robot's circle and the area's "
                                             "outline where it stops")
                        .range(0.0, 1.0));
-    return spec.requires_<csf::model::WorldModel>()
-        .requires_<csf::model::RoleState>()
-        .requires_<csf::model::TeamPaths>()
-        .provides<csf::model::MotionCommand>()
-        .provides<csf::model::SkillOutbox>();
+    return spec;
   }
 
   void configure(const csf::Parameters& p) override {

@@ -1,6 +1,11 @@
 // Shared skill parameters (csf/skills/skill_parameters.hpp).
 #include "csf/skills/skill_parameters.hpp"
 
+#include <csf/model/motion.hpp>
+#include <csf/model/role.hpp>
+#include <csf/model/team_message.hpp>
+#include <csf/model/world_model.hpp>
+
 namespace csf::skills {
 
 void declare_field_parameter(ComponentSpec& spec) {
@@ -24,6 +29,15 @@ void declare_navigation_parameters(ComponentSpec& spec, double default_max_speed
       .parameter(ParameterSpec::real("safety_margin", 0.05, "m",
                                      "added to the robot radius when checking paths")
                      .range(0.0, 0.5));
+}
+
+void declare_navigating_skill(ComponentSpec& spec, double default_max_speed) {
+  declare_navigation_parameters(spec, default_max_speed);
+  spec.requires_<model::WorldModel>()
+      .requires_<model::RoleState>()
+      .requires_<model::TeamPaths>()
+      .provides<model::MotionCommand>()
+      .provides<model::SkillOutbox>();
 }
 
 NavigatorConfig navigator_config(const Parameters& parameters) {

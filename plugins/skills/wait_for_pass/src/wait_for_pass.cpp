@@ -31,7 +31,7 @@ class WaitForPass final : public csf::Skill {
   static csf::ComponentSpec describe() {
     csf::ComponentSpec spec("WaitForPass", csf::ComponentKind::skill);
     spec.summary("Takes a position to score from and signals that it waits for a pass");
-    csf::skills::declare_navigation_parameters(spec, 0.8);
+    csf::skills::declare_navigating_skill(spec, 0.8);
     spec.parameter(ParameterSpec::real("max_wait", 5.0, "s",
                                        "stop signalling after waiting this long at the spot")
                        .range(0.5, 60))
@@ -41,11 +41,7 @@ class WaitForPass final : public csf::Skill {
         .parameter(ParameterSpec::real("switch_margin", 0.1, "rad",
                                        "a new spot must see this much more of the goal")
                        .range(0.0, 1.0));
-    return spec.requires_<csf::model::WorldModel>()
-        .requires_<csf::model::RoleState>()
-        .requires_<csf::model::TeamPaths>()
-        .provides<csf::model::MotionCommand>()
-        .provides<csf::model::SkillOutbox>();
+    return spec;
   }
 
   void configure(const csf::Parameters& p) override {

@@ -28,16 +28,16 @@ struct MatchOptions {
   std::string localization = "LineLocalization";  // or MonteCarloLocalization
   std::filesystem::path networks;  // directory with field_player.ebn and goalkeeper.ebn
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
-  bool watch = false;           // recompile changed networks between cycles
-  bool bump_defense = true;     // BumpShootDefense switched on (against fast opponents)
-  double rusher_speed = 1.5;    // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
+  bool watch = false;                              // recompile changed networks between cycles
+  bool bump_defense = true;   // BumpShootDefense switched on (against fast opponents)
+  double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
   /// Throws csf::Error(config_invalid) naming the option.
   void validate() const;
 };
 
 /// One own player's state after a cycle, for logs and reports.
 struct PlayerView {
-  int number = 0;  // shirt number, 1 = goalkeeper
+  int number = 0;          // shirt number, 1 = goalkeeper
   model::Pose2D truth;     // where the robot was when it sensed (before the physics step)
   model::Pose2D believed;  // its world model's own pose
   bool localized = false;
@@ -71,12 +71,12 @@ class Match {
   sim::Score score() const;
   int half() const;
   const sim::HostCycle& last_cycle() const;
-  const std::vector<PlayerView>& players() const;  // after the last step
+  const std::vector<PlayerView>& players() const;      // after the last step
   std::optional<Eigen::Vector2d> global_ball() const;  // the global model's ball
   Eigen::Vector2d true_ball() const;                   // at sensing time
   std::vector<model::Pose2D> true_opponents() const;
   BallFilterCounts ball_filter() const;
-  const std::vector<sim::RefereeEvent>& events() const;     // all so far
+  const std::vector<sim::RefereeEvent>& events() const;      // all so far
   const std::vector<sim::RefereeEvent>& new_events() const;  // of the last step
   std::uint64_t failures() const;  // component failures so far (every player, every cycle)
   const std::vector<std::string>& first_failures() const;  // up to 20

@@ -23,6 +23,12 @@ sim::Field field_of(const Parameters& parameters);
 /// Declares `field`, `max_speed` (with the given default), `coordinate`, `plan_budget` and
 /// `safety_margin`.
 void declare_navigation_parameters(ComponentSpec& spec, double default_max_speed);
+/// A skill that drives on a coordinated path (GoToPos, GoToBall, LeavePenaltyArea,
+/// WaitForPass): the navigation parameters, and what a Navigator needs and gives — requires
+/// WorldModel, RoleState (priority) and TeamPaths, provides MotionCommand and SkillOutbox (its
+/// path announcement).
+void declare_navigating_skill(ComponentSpec& spec, double default_max_speed);
+
 /// The navigator's configuration from those parameters (defaults for the rest).
 NavigatorConfig navigator_config(const Parameters& parameters);
 

@@ -1,0 +1,190 @@
+// A whole match through csf::match: CS Freiburg with the full plugin stack against the rushers,
+// refereed; its log written as it runs and read back (also after a kill); the report's figures.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <csf/error.hpp>
+#include <csf/match/match.hpp>
+#include <csf/match/match_config.hpp>
+#include <csf/match/match_log.hpp>
+#include <csf/match/report.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using csf::match::Match;
+using csf::match::MatchOptions;
+
+MatchOptions short_match(double seconds) {
+  MatchOptions o;
+  o.seed = 5;
+  o.half_seconds = seconds;
+  o.halves = 1;
+  o.networks = CSF_NETWORKS_DIR;
+  o.plugin_dirs = {CSF_BUILD_PLUGIN_DIR};
+  return o;
+}
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() /
+         (name + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+}
+
+// A 20 s match's log for the tests that only read it; per test (ctest runs them in parallel
+// processes), once per process.
+const fs::path& played_log() {
+  static const fs::path log = [] {
+    const fs::path file = temp_file("csf_match_test_played.log");
+    Match m(short_match(20.0));
+    csf::match::MatchLog writer(file, m);
+    double wall = 0.0;
+    while (m.step()) writer.cycle(m, wall += 0.01);
+    writer.cycle(m, wall += 0.01);
+    writer.finish(m, wall);
+    return file;
+  }();
+  return log;
+}
+
+TEST(Match, PlaysRefereedWithEveryPlayerRunningTheWholeStack) {
+  Match m(short_match(20.0));
+  long cycles = 0, distinct_roles = 0, modules_seen = 0;
+  while (m.step()) {
+    ++cycles;
+    ASSERT_EQ(m.players().size(), 4u);
+    EXPECT_EQ(m.players()[0].role, "goalkeeper");
+    std::set<std::string> roles;
+    for (std::size_t i = 1; i < 4; ++i) roles.insert(m.players()[i].role);
+    distinct_roles += roles.size() == 3 && !roles.contains("none");
+    for (const auto& p : m.players()) modules_seen += !p.module.empty();
+  }
+  EXPECT_EQ(cycles, 199);  // 20 s at 100 ms, the last step reports the end
+  EXPECT_TRUE(m.finished());
+  EXPECT_EQ(m.failures(), 0u) << (m.first_failures().empty() ? "" : m.first_failures().front());
+  EXPECT_GT(distinct_roles, cycles * 9 / 10);    // field roles unique almost always
+  EXPECT_GT(modules_seen, cycles * 4 * 9 / 10);  // every player runs a module nearly always
+  EXPECT_GE(m.ball_filter().observations, 50u);
+  EXPECT_FALSE(m.events().empty());  // at least the kick-off
+}
+
+TEST(MatchLog, HasAHeaderOneLinePerCycleAndASummary) {
+  const auto log = csf::match::read_match_log(played_log());
+  EXPECT_EQ(log.header.at("format"), "csf-match-log");
+  EXPECT_EQ(log.header.at("seed"), 5);
+  EXPECT_EQ(log.cycles.size(), 200u);
+  ASSERT_TRUE(log.summary.has_value());
+  EXPECT_FALSE(log.truncated);
+  const auto& c = log.cycles.at(100);
+  EXPECT_EQ(c.at("cycle"), 100);
+  EXPECT_NEAR(c.at("t").get<double>(), 10.0, 1e-9);
+  ASSERT_EQ(c.at("players").size(), 4u);
+  for (const char* key :
+       {"truth", "pose", "localized", "ball", "role", "utility", "module", "activation"}) {
+    EXPECT_TRUE(c.at("players")[1].contains(key)) << key;
+  }
+  for (const char* key : {"ball", "opponents", "global_ball", "score", "ball_filter", "events"}) {
+    EXPECT_TRUE(c.contains(key)) << key;
+  }
+}
+
+TEST(MatchLog, StaysReadableWhenTheMatchIsKilledMidLine) {
+  const fs::path cut = temp_file("csf_cut.log");
+  {
+    std::ifstream in(played_log());
+    std::ofstream out(cut);
+    std::string line;
+    for (int k = 0; k < 51 && std::getline(in, line); ++k) out << line << '\n';
+    std::getline(in, line);
+    out << line.substr(0, line.size() / 2);  // killed while writing cycle 50
+  }
+  const auto log = csf::match::read_match_log(cut);
+  EXPECT_TRUE(log.truncated);
+  EXPECT_EQ(log.cycles.size(), 50u);
+  EXPECT_FALSE(log.summary.has_value());
+  const auto report = csf::match::compute_report(log);
+  EXPECT_NEAR(report.duration_s, 5.0, 1e-9);
+  EXPECT_TRUE(report.truncated);
+  fs::remove(cut);
+}
+
+TEST(MatchLog, AFileThatIsNotAMatchLogIsRefusedWithItsLine) {
+  const fs::path bad = temp_file("csf_bad.log");
+  std::ofstream(bad) << "{\"format\": \"something-else\"}\n";
+  EXPECT_THROW(csf::match::read_match_log(bad), csf::Error);
+  std::ofstream(bad) << "{\"format\": \"csf-match-log\", \"version\": 1}\nnot json\n{}\n";
+  try {
+    csf::match::read_match_log(bad);
+    FAIL() << "read";
+  } catch (const csf::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(csf::match::read_match_log(bad.string() + ".missing"), csf::Error);
+  fs::remove(bad);
+}
+
+TEST(Report, ComputesTheTablesFromTheLog) {
+  const auto report = csf::match::compute_report(csf::match::read_match_log(played_log()));
+  EXPECT_NEAR(report.duration_s, 20.0, 1e-9);
+  EXPECT_NEAR(report.realtime_factor, 20.0 / 2.0, 1e-6);  // the test wrote 0.01 s per cycle
+  for (const char* role : {"active", "strategic", "support"}) {
+    ASSERT_TRUE(report.roles.contains(role)) << role;
+    EXPECT_GT(report.roles.at(role).kept_mean_s, 0.0) << role;
+  }
+  // Each role's module shares add up to 100 %.
+  for (const auto& [role, modules] : report.skills) {
+    double sum = 0.0;
+    for (const auto& [m, p] : modules) sum += p;
+    EXPECT_NEAR(sum, 100.0, 1e-6) << role;
+  }
+  EXPECT_TRUE(report.skills.contains("goalkeeper"));
+  EXPECT_LT(report.mean_error_m, 0.1);
+  const auto json = csf::match::to_json(report);
+  for (const char* key : {"score", "roles", "skills", "ball_filter", "localization", "duration_s",
+                          "realtime_factor"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_TRUE(json.at("score").contains("own"));
+  EXPECT_TRUE(json.at("roles").at("active").contains("not_unique_per_change_s"));
+  EXPECT_TRUE(json.at("ball_filter").contains("rejected_percent"));
+  EXPECT_TRUE(json.at("localization").contains("mean_error_deg"));
+}
+
+TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
+  MatchOptions o = short_match(10.0);
+  o.opponent = "martians";
+  try {
+    Match m(o);
+    FAIL() << "built";
+  } catch (const csf::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("martians"), std::string::npos);
+  }
+  o = short_match(10.0);
+  o.networks = "/nonexistent";
+  EXPECT_THROW(Match{o}, csf::Error);
+}
+
+TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
+  const fs::path file = temp_file("csf_match.toml");
+  std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n";
+  MatchOptions o;
+  EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
+  EXPECT_EQ(o.seed, 9u);
+  EXPECT_DOUBLE_EQ(o.half_seconds, 30.0);
+  EXPECT_EQ(o.opponent, "none");
+  EXPECT_EQ(o.field, "2002");
+  std::ofstream(file) << "seed = 9\nsecnds = 30\nopponent = \"martians\"\n";
+  MatchOptions p;
+  const auto problems = csf::match::read_match_config(file, p);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].where.line, 2);
+  EXPECT_NE(problems[0].message.find("seconds"), std::string::npos) << problems[0].message;
+  EXPECT_EQ(problems[1].where.line, 3);
+  EXPECT_EQ(p.seed, 1u);  // nothing applied
+  fs::remove(file);
+}
+
+}  // namespace
