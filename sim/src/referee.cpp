@@ -607,6 +607,23 @@ void Referee::check_penalty_areas() {
   }
 }
 
+namespace {
+
+// Whether the ball centre is within `reach` of a wall block or a standing pole.
+bool ball_touches_a_wall(const Field& field, const Eigen::Vector2d& ball, double reach) {
+  for (const Rect& w : field.wall_blocks()) {
+    const double dx = std::max({w.x_min - ball.x(), 0.0, ball.x() - w.x_max});
+    const double dy = std::max({w.y_min - ball.y(), 0.0, ball.y() - w.y_max});
+    if (std::hypot(dx, dy) <= reach) return true;
+  }
+  for (const Pole& p : field.poles()) {
+    if ((p.centre - ball).norm() <= reach + p.radius) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 void Referee::check_stuck() {
   World& w = *world_;
   const BallState ball = w.ball();
@@ -620,8 +637,12 @@ void Referee::check_stuck() {
       ++touching[rc.team == Team::own ? 0 : 1];
     }
   }
-  const bool enclosed = config_.stuck_needs_both_teams ? touching[0] >= 1 && touching[1] >= 1
-                                                       : touching[0] + touching[1] >= 2;
+  bool enclosed = config_.stuck_needs_both_teams ? touching[0] >= 1 && touching[1] >= 1
+                                                 : touching[0] + touching[1] >= 2;
+  if (!enclosed && config_.stuck_counts_walls && touching[0] + touching[1] >= 1) {
+    enclosed =
+        ball_touches_a_wall(w.config().field, {ball.x, ball.y}, r + config_.stuck_contact_margin);
+  }
   const bool still = std::hypot(ball.vx, ball.vy) < config_.stuck_speed;
   if (!enclosed || !still) {
     stuck_s_ = 0.0;

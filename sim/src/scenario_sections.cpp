@@ -69,7 +69,8 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
   r.allow(t, where,
           {"start", "half_duration_s", "halves", "restart_pause_s", "half_time_break_s",
            "penalty_area_limit_s", "penalty_areas", "consequence", "stuck_time_s", "stuck_speed",
-           "stuck_contact_margin", "stuck_needs_both_teams", "dropped_ball_clearance",
+           "stuck_contact_margin", "stuck_needs_both_teams", "stuck_counts_walls",
+           "dropped_ball_clearance",
            "ball_out_inset"});
   RefereeConfig& c = setup.config;
   if (auto v = r.choice(t, "start", where, {"in_place", "kick_off_own", "kick_off_opponent"}))
@@ -96,6 +97,8 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
     c.consequence = static_cast<RefereeConfig::PenaltyAreaConsequence>(*v);
   if (auto v = r.value<bool>(t, "stuck_needs_both_teams", where, "true or false"))
     c.stuck_needs_both_teams = *v;
+  if (auto v = r.value<bool>(t, "stuck_counts_walls", where, "true or false"))
+    c.stuck_counts_walls = *v;
 }
 
 }  // namespace csf::sim::detail

@@ -591,6 +591,21 @@ TEST(RefereeDroppedBall, BallEnclosedByOneTeamIsStuckOnlyIfConfigured) {
   }
 }
 
+TEST(RefereeDroppedBall, BallPinnedAgainstTheWallByOneRobotIsStuckUnlessSwitchedOff) {
+  for (const bool walls : {true, false}) {
+    SCOPED_TRACE(walls ? "walls count" : "walls do not count");
+    World world(match_world(1, 1));
+    Referee referee(world, {.stuck_time_s = 1.0, .stuck_counts_walls = walls});
+    referee.kick_off(Team::opponent);
+    // The ball at rest against the +y wall (inner face at y = 2.5), a robot touching it.
+    const double r = world.config().ball.radius;
+    world.place_ball(1.0, 2.5 - r - 0.01);
+    world.place_robot(0, {1.0, 2.5 - 2 * r - 0.01 - 0.45 / 2 - 0.02, std::numbers::pi / 2});
+    play(world, referee, 2.0);
+    EXPECT_EQ(of_kind(referee, EventKind::dropped_ball).size(), walls ? 1u : 0u);
+  }
+}
+
 TEST(RefereeDroppedBall, ABallTouchedByNobodyIsNotStuck) {
   World world(match_world(1, 1));
   Referee referee(world, {.stuck_time_s = 0.5});

@@ -17,15 +17,23 @@ std::vector<model::MotionCommand> rusher_commands(const sim::World& world,
   for (int r : robots) {
     const sim::RobotState s = world.robot(r);
     const Eigen::Vector2d p = s.pose.position();
-    const Eigen::Vector2d spot = ball - config.behind_ball * to_goal;
+    // The spot behind the ball, kept inside the field: a ball in a corner or at a wall has its
+    // spot behind the wall, where no robot can stand; then the rusher goes straight at the ball
+    // and knocks it out along the wall.
+    const Eigen::Vector2d wanted = ball - config.behind_ball * to_goal;
+    const double reach_x = world.config().field.half_length() - 0.3;
+    const double reach_y = world.config().field.half_width() - 0.3;
+    const Eigen::Vector2d spot(std::clamp(wanted.x(), -reach_x, reach_x),
+                               std::clamp(wanted.y(), -reach_y, reach_y));
+    const bool spot_unreachable = (spot - wanted).norm() > 0.1;
     // Behind the ball (on the far side from the goal) and roughly on the line: run through the
     // ball towards the goal. Otherwise run for the spot, swinging wide of the ball on the way.
     const Eigen::Vector2d from_ball = p - ball;
     const double along = from_ball.dot(to_goal);  // < 0: behind the ball
     const double lateral = std::abs(from_ball.x() * to_goal.y() - from_ball.y() * to_goal.x());
     Eigen::Vector2d target = spot;
-    if (along < 0.0 && lateral < 0.2) {
-      target = ball + 0.5 * to_goal;
+    if ((along < 0.0 && lateral < 0.2) || spot_unreachable) {
+      target = spot_unreachable ? ball + 0.5 * (ball - p).normalized() : ball + 0.5 * to_goal;
     } else if (along > -0.1 && from_ball.norm() < 0.6) {
       // On the wrong side and close: step sideways around the ball first.
       const Eigen::Vector2d side(-to_goal.y(), to_goal.x());

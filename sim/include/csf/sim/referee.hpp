@@ -65,12 +65,13 @@
 //  * Dropped ball. The ball is stuck when it moves slower than stuck_speed and at least two
 //    robots touch it — of both teams unless stuck_needs_both_teams is false (the paper's
 //    WaitAndBlock situation; "touch": the ball is within stuck_contact_margin of a robot's body
-//    rectangle, or held in its flippers). Stuck for longer than stuck_time_s (uninterrupted,
-//    sampled at every observe()) the referee drops the ball: it is placed still on the nearest
-//    neutral spot with no robot body within dropped_ball_clearance of the ball's edge. Neutral
-//    spots (assumption, not from the paper or the rules): the centre spot and the four points
-//    (±L/4, ±W/4) of a field L long and W wide. If none is clear, the nearest one where the ball
-//    fits is taken. Robots are not moved; play goes on at once.
+//    rectangle, or held in its flippers), or — with stuck_counts_walls — one robot touches it
+//    and it touches a wall block or a pole (within the same margin). Stuck for longer than
+//    stuck_time_s (uninterrupted, sampled at every observe()) the referee drops the ball: it is
+//    placed still on the nearest neutral spot with no robot body within dropped_ball_clearance of
+//    the ball's edge. Neutral spots (assumption, not from the paper or the rules): the centre spot
+//    and the four points (±L/4, ±W/4) of a field L long and W wide. If none is clear, the nearest
+//    one where the ball fits is taken. Robots are not moved; play goes on at once.
 //  * Ball out (2002 field, Boundary::poles, only). The ball has wholly crossed a side line or a
 //    goal line outside the goal: its centre is more than a ball radius beyond the line. The
 //    referee puts it back in play at once, still, ball_out_inset inside the lines at the
@@ -124,10 +125,14 @@ struct RefereeConfig {
   std::vector<int> goalkeepers{};
 
   // Dropped ball (assumed figures; the paper gives none).
-  double stuck_time_s = 5.0;            // s, > 0
-  double stuck_speed = 0.1;             // m/s, >= 0: the ball is "nearly still" below this
-  double stuck_contact_margin = 0.05;   // m, [0, 0.5]: gap between ball and body still "touching"
-  bool stuck_needs_both_teams = true;   // false: any two robots
+  double stuck_time_s = 5.0;           // s, > 0
+  double stuck_speed = 0.1;            // m/s, >= 0: the ball is "nearly still" below this
+  double stuck_contact_margin = 0.05;  // m, [0, 0.5]: gap between ball and body still "touching"
+  bool stuck_needs_both_teams = true;  // false: any two robots
+  // A ball pinned against a wall, a goal wall or a pole by one robot is stuck too (assumed: a
+  // robot pressing the ball into the wall blocks play as two robots do; without this a ball
+  // pushed into the wall by one opponent stays there, out of everyone's view, for minutes).
+  bool stuck_counts_walls = true;
   double dropped_ball_clearance = 0.5;  // m, >= 0: robot bodies at least this far from the
                                         // edge of a dropped or put-back ball, if possible
 
