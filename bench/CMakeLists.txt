@@ -63,3 +63,12 @@ add_custom_target(bench
   COMMENT "Running ${CSF_BENCHES} (results in ${CMAKE_BINARY_DIR}/bench/)"
   USES_TERMINAL
   VERBATIM)
+
+# A whole match (not Google Benchmark: one run printing JSON; `--target bench` does not run it):
+# simulated seconds per wall second and one player cycle broken down by component.
+add_executable(match_bench match_bench.cpp)
+target_link_libraries(match_bench PRIVATE csf::match nlohmann_json::nlohmann_json csf_warnings)
+target_compile_definitions(match_bench PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}"
+                                               CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
+add_dependencies(match_bench csf_all_plugins)
+set_target_properties(match_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

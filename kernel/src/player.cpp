@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <optional>
 #include <set>
 
@@ -13,7 +14,9 @@ namespace csf {
 
 struct Player::Unit {
   ComponentInstance instance;
-  std::string name;                // the instance's (ComponentConfig::instance_name())
+  std::string name;        // the instance's (ComponentConfig::instance_name())
+  std::uint64_t runs = 0;  // ticks (timings())
+  std::int64_t total_ns = 0;
   std::optional<Context> context;  // bound once the blackboard has every slot
   const ComponentSpec& spec() const { return instance.type->spec; }
 };
@@ -53,7 +56,7 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
         throw Error(ErrorCode::config_invalid,
                     fmt::format("'{}' is a skill; list it under skills, not components", c.type));
       }
-      units_.push_back(Unit{std::move(instance), c.instance_name(), std::nullopt});
+      units_.push_back(Unit{std::move(instance), c.instance_name(), 0, 0, std::nullopt});
     }
     std::set<std::string> skill_instances;
     for (const auto& c : setup.skills) {
@@ -68,7 +71,7 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
                     fmt::format("two skills are named '{}'; give each instance its own name",
                                 c.instance_name()));
       }
-      skills_.push_back(Unit{std::move(instance), c.instance_name(), std::nullopt});
+      skills_.push_back(Unit{std::move(instance), c.instance_name(), 0, 0, std::nullopt});
     }
 
     // The schedule: every component, plus the skill stage as one node that requires the
@@ -125,9 +128,17 @@ Player::~Player() = default;
 
 std::vector<std::string> Player::schedule() const {
   std::vector<std::string> names;
-  for (std::size_t i : order_)
-    names.push_back(i < units_.size() ? units_[i].name : kSkillStage);
+  for (std::size_t i : order_) names.push_back(i < units_.size() ? units_[i].name : kSkillStage);
   return names;
+}
+
+std::vector<ComponentTiming> Player::timings() const {
+  std::vector<ComponentTiming> out;
+  for (std::size_t i : order_) {
+    if (i < units_.size()) out.push_back({units_[i].name, units_[i].runs, units_[i].total_ns});
+  }
+  for (const auto& s : skills_) out.push_back({s.name, s.runs, s.total_ns});
+  return out;
 }
 
 std::vector<std::string> Player::skill_names() const {
@@ -152,7 +163,13 @@ CycleReport Player::run_cycle(TimePoint now, Duration period) {
     }
     Unit& u = units_[i];
     u.context->set_time(now, period, cycle_);
-    if (!guarded(report, name_, u.name, [&] { u.instance.object->tick(*u.context); })) {
+    const auto began = std::chrono::steady_clock::now();
+    const bool ok = guarded(report, name_, u.name, [&] { u.instance.object->tick(*u.context); });
+    u.total_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::steady_clock::now() - began)
+                      .count();
+    ++u.runs;
+    if (!ok) {
       // Its outputs may be half-written: readers must not take them for this cycle's.
       for (const auto& r : u.spec().provided()) blackboard_.clear_stamp(r.id);
     }
@@ -211,7 +228,13 @@ void Player::run_skill_stage(CycleReport& report, TimePoint now, Duration period
     active_skill_ = next;
   }
   report.skill = name;
-  if (!guarded(report, name_, name, [&] { skill(next).tick(context(next)); })) {
+  const auto began = std::chrono::steady_clock::now();
+  const bool ticked = guarded(report, name_, name, [&] { skill(next).tick(context(next)); });
+  skills_[next].total_ns +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - began)
+          .count();
+  ++skills_[next].runs;
+  if (!ticked) {
     // Stop the failed skill; selecting it again restarts it.
     active_skill_ = kNone;
     guarded(report, name_, name, [&] { skill(next).stop(context(next)); });

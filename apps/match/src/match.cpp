@@ -299,4 +299,8 @@ BallFilterCounts Match::ball_filter() const {
           static_cast<std::uint64_t>(status.ball.rejected)};
 }
 
+std::vector<ComponentTiming> Match::timings(int number) const {
+  return impl_->host->player({0, static_cast<model::PlayerId>(number)}).timings();
+}
+
 }  // namespace csf::match

@@ -40,6 +40,15 @@ struct ComponentFailure {
   std::string message;
 };
 
+/// Where a player's cycles spend their time (steady clock around each tick; start/stop of a
+/// skill count to it).
+struct ComponentTiming {
+  std::string component;  // instance name
+  std::uint64_t runs = 0;
+  std::int64_t total_ns = 0;
+  double mean_us() const { return runs ? static_cast<double>(total_ns) / 1e3 / runs : 0.0; }
+};
+
 struct CycleReport {
   std::uint64_t cycle = 0;
   TimePoint time{};
@@ -69,6 +78,8 @@ class CSF_API Player {
   std::vector<std::string> skill_names() const;
   const std::string& active_skill() const;
   std::uint64_t cycles_run() const { return cycle_; }
+  /// Per component (schedule order) and then per skill instance: runs and time so far.
+  std::vector<ComponentTiming> timings() const;
 
  private:
   struct Unit;  // a scheduled component with its context

@@ -81,6 +81,8 @@ class Match {
   std::uint64_t failures() const;  // component failures so far (every player, every cycle)
   const std::vector<std::string>& first_failures() const;  // up to 20
   const MatchOptions& options() const;
+  /// Where player `number`'s cycles spent their time so far (0: the global integration).
+  std::vector<ComponentTiming> timings(int number) const;
 
  private:
   struct Impl;
