@@ -118,6 +118,14 @@ TEST(GoToPos, APreferredPoseInsideAnObstacleBringsItNextToIt) {
   EXPECT_LT(run.closest_opponent, 2 * kRobotRadius + 0.15);  // as close as it may get
 }
 
+TEST(GoToPos, StartingCloserToAWallThanThePlannersCircleItStepsAwayAndArrives) {
+  // 0.28 m from the +y wall's face: the body (half width 0.21 m) fits, the planner's circle
+  // (0.31 + 0.05 m) does not, so no path can start here.
+  const Pose2D preferred{0.0, 0.0, 0.0};
+  const Drive run = drive_alone({1.0, 2.5 - 0.28, 0.0}, Role::support, preferred, {}, 100);
+  EXPECT_LT(distance(run.pose, preferred), 0.06);
+}
+
 TEST(GoToPos, WithoutARoleItHoldsItsPlace) {
   const Drive run = drive_alone({-1.0, 0.5, 0.3}, Role::none, {2.0, 2.0, 0.0}, {}, 20);
   EXPECT_LT(distance(run.pose, {-1.0, 0.5, 0.3}), 1e-9);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -16,6 +17,32 @@ namespace csf::skills {
 namespace {
 
 constexpr double kGoalSearchStep = 0.05;  // m, back from an occupied target towards the robot
+constexpr double kEscapeStep = 0.4;       // m, the length of the way out of a too-close start
+constexpr double kEscapeScale = 0.5;      // of the speed limit, on the way out
+
+// The closest point of a block to `p`.
+Eigen::Vector2d closest_point(const planning::Block& b, const Eigen::Vector2d& p) {
+  return {std::clamp(p.x(), b.min.x(), b.max.x()), std::clamp(p.y(), b.min.y(), b.max.y())};
+}
+
+// A short straight path from `start` directly away from the nearest wall or obstacle (towards
+// the centre of the bounds if `start` is inside something).
+planning::Polyline escape_path(const planning::Scene& scene, const Eigen::Vector2d& start) {
+  Eigen::Vector2d nearest = start;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& w : scene.walls) {
+    const Eigen::Vector2d q = closest_point(w, start);
+    if ((q - start).norm() < best) best = (q - start).norm(), nearest = q;
+  }
+  for (const auto& d : scene.obstacles) {
+    const double gap = (d.centre - start).norm() - d.radius;
+    if (gap < best) best = gap, nearest = d.centre;
+  }
+  Eigen::Vector2d away = start - nearest;
+  if (away.norm() < 1e-9) away = (scene.bounds.min + scene.bounds.max) / 2 - start;
+  if (away.norm() < 1e-9) away = Eigen::Vector2d::UnitX();
+  return {start, start + kEscapeStep * away.normalized()};
+}
 
 // The nearest point to `target` on the segment back to `start` where the robot may stand.
 Eigen::Vector2d free_goal(const planning::PathPlanner& planner, const planning::Scene& scene,
@@ -100,6 +127,13 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
 
   if (config_.coordinate && !own.waypoints.empty() && !teammates.empty()) {
     out.advice = planning::coordinate(own, teammates, config_.coordination);
+  }
+  if (outcome.error == planning::PlanError::start_invalid) {
+    // Closer to a wall or pole than the planner's circle allows (the body is smaller than that
+    // circle, so the robot can stand there): no path starts here. Step straight away from the
+    // nearest wall or obstacle, slowly, until a plan can start again.
+    out.command = follower_.step(pose, escape_path(scene, start), kEscapeScale);
+    return out;
   }
   out.command = follower_.step(pose, path, out.advice.speed_scale);
   out.arrived = follower_.arrived() ||
