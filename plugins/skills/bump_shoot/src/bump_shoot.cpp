@@ -6,7 +6,7 @@
 // the ball within align_angle of that direction, the robot drives at it at full speed with the
 // flippers open and fires the plate as the ball enters the mouth: no stop, no capture.
 // Otherwise it first races to a point behind the ball, around the ball if it stands on the
-// wrong side, and around robots in its way (docs/skills_group_b.md).
+// wrong side, and around robots in its way (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <vector>

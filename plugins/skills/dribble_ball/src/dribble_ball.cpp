@@ -5,7 +5,7 @@
 // necessary for the player and the closer its heading is to the opponent's goal center." The
 // best line's direction is the desired heading; the robot turns towards it and drives at most
 // max_speed, slower where the way ahead closes, every command limited so the ball stays in the
-// mouth (docs/skills_group_b.md).
+// mouth (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

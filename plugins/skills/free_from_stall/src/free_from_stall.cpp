@@ -3,7 +3,7 @@
 // For `random_after` seconds after it starts it drives slowly along its axis away from the
 // nearest obstacle (backwards if that is ahead), turning gently so that it leaves straight; then
 // it tries random moves, a new one every `move_time`, drawn from a generator seeded with `seed`
-// (repeatable runs), never driving straight into an obstacle it touches (docs/skills_group_a.md).
+// (repeatable runs), never driving straight into an obstacle it touches (docs/skills_approach.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

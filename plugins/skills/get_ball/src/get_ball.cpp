@@ -2,7 +2,7 @@
 // to get it precisely between the flippers while still avoiding obstacles". No planner: every
 // cycle steers at the ball, around robots near the way (approach_steering.hpp), slows down near
 // it, and closes the flippers once the ball is in the mouth, then holds still
-// (docs/skills_group_a.md).
+// (docs/skills_approach.md).
 #include <algorithm>
 #include <chrono>
 #include <csf/model/motion.hpp>

@@ -5,7 +5,7 @@
 // planning scene, so the path goes around it rather than through it; the robot's circle cannot
 // come as close to it as the spot is, so the path ends at a staging point farther back on the
 // same line, and from there the robot drives the last centimetres straight, facing the ball.
-// Its path goes to the teammates through csf.model.SkillOutbox (docs/skills_group_a.md).
+// Its path goes to the teammates through csf.model.SkillOutbox (docs/skills_approach.md).
 #include <algorithm>
 #include <cmath>
 #include <csf/model/motion.hpp>

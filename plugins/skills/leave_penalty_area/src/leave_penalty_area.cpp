@@ -3,7 +3,7 @@
 // as employed in the GoToBall skill". Whichever penalty area any part of the robot is in (own
 // or opponent, as the referee counts it), it heads for the nearest free point `margin` clear of
 // it on the field side, on a path from csf::skills::Navigator, announced through
-// csf.model.SkillOutbox. Outside every area it stands (docs/skills_group_a.md).
+// csf.model.SkillOutbox. Outside every area it stands (docs/skills_approach.md).
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>

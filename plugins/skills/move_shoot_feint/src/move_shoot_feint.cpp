@@ -5,7 +5,7 @@
 // dribbles towards it with the ball. Within feint_distance of the goal line (or with an
 // obstacle right ahead) it decides, every cycle from then on: if the line along its heading
 // still reaches a free part of the mouth it kicks at once; otherwise — the goalkeeper followed —
-// it turns sharply to the widest free part now and kicks there (docs/skills_group_b.md).
+// it turns sharply to the widest free part now and kicks there (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <optional>

@@ -1,7 +1,7 @@
 // ObserveBall (paper V-B): from the preferred pose a player observes the ball "by turning until
 // facing it". It turns on the spot, proportionally to the bearing, and stops once the bearing
 // is within `tolerance`; it turns again only when the ball has moved more than twice that off,
-// so a ball jittering at the edge does not keep the robot twitching (docs/skills_group_a.md).
+// so a ball jittering at the edge does not keep the robot twitching (docs/skills_approach.md).
 #include <algorithm>
 #include <cmath>
 #include <csf/model/motion.hpp>

@@ -2,7 +2,7 @@
 // by rotating constantly". It turns on the spot at `turn_speed` until the world model has the
 // ball, then stands. If it saw the ball not long ago (within `remember_for`), it turns the short
 // way towards where the ball was last seen, which is where it most likely still is; otherwise
-// counter-clockwise (docs/skills_group_a.md).
+// counter-clockwise (docs/skills_approach.md).
 #include <chrono>
 #include <cmath>
 #include <csf/model/motion.hpp>

@@ -2,7 +2,7 @@
 // blocks the direct way into the goal. Every cycle the free parts of the goal mouth are measured
 // from the ball (csf::fields::free_goal_intervals, the robots grown by the ball's radius so the
 // whole ball passes); the robot turns on the spot, holding the ball, until its heading points
-// at the centre of the widest free part, and kicks once aligned (docs/skills_group_b.md).
+// at the centre of the widest free part, and kicks once aligned (docs/skills_ball.md).
 #include <algorithm>
 
 #include <csf/fields/geometry_goal.hpp>

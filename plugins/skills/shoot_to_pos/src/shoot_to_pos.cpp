@@ -5,7 +5,7 @@
 // field borders in a perfect billiard-like manner"). A line's value is the higher the further
 // it keeps from the robots, the closer its end is to the goal and the less the robot has to
 // turn; the robot turns with the ball to the best line and kicks once aligned, strongly if the
-// line is long (docs/skills_group_b.md).
+// line is long (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

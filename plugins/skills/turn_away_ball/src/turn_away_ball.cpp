@@ -3,7 +3,7 @@
 // heading points away from what is too close (the nearest opponent within opponent_range, the
 // border within border_range) and towards the opponent half; the robot spins at turn_speed the
 // way that swings the ball away from the nearest threat, and at the end of the turn kicks and
-// opens the flippers, so the ball leaves whichever way the plate got it (docs/skills_group_b.md).
+// opens the flippers, so the ball leaves whichever way the plate got it (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -4,7 +4,7 @@
 // speed, scaled down as the way ahead of the ball closes — and every command is limited so the
 // ball is not pulled out of the mouth (ball_play::BallKeeping). A turn of more than 90 degrees
 // keeps the direction it started with; it starts the way that sweeps the ball past nothing
-// (docs/skills_group_b.md).
+// (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -3,7 +3,7 @@
 // closed on the ball, pushes gently forwards (`push_speed`), and pushes harder the farther the
 // opponent has pushed it back from where it started blocking (`hold_gain`, up to
 // `max_push_speed`), so it holds its ground; it turns only to keep the ball centred in front,
-// slowly, never away (docs/skills_group_a.md).
+// slowly, never away (docs/skills_approach.md).
 #include <algorithm>
 #include <cmath>
 #include <csf/model/motion.hpp>
