@@ -13,14 +13,14 @@ csf=build/default/bin/csf
 
 "$csf" --version
 echo
-"$csf" plugins | head -n 20
-echo "... (csf plugins lists them all)"
+mkdir -p build/run
+"$csf" plugins > build/run/plugins.txt
+echo "$(grep -c '^  [A-Z]' build/run/plugins.txt || true) components in the plugins; the list is in build/run/plugins.txt (csf plugins)"
 echo
 "$csf" config check examples/config/hello.toml
 echo
 "$csf" lint --werror networks/field_player.ebn networks/goalkeeper.ebn --plugins build/default/plugins
 echo
-mkdir -p build/run
 "$csf" match --seconds 60 --halves 2 --seed 1 --log build/run/match.log
 echo
 "$csf" report build/run/match.log
