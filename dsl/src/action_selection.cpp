@@ -8,7 +8,8 @@
 
 namespace csf::dsl {
 
-ActionSelection::ActionSelection(std::shared_ptr<const Network> network, Resolver propositions, Resolver features)
+ActionSelection::ActionSelection(std::shared_ptr<const Network> network, Resolver propositions,
+                                 Resolver features)
     : resolve_proposition_(std::move(propositions)),
       resolve_feature_(std::move(features)),
       engine_(network),
@@ -25,7 +26,8 @@ ActionSelection::Binding ActionSelection::bind(const Network& network) const {
     if (auto source = resolve_proposition_(network.propositions[p].name)) {
       binding.inputs.emplace_back(p, std::move(*source));
     } else {
-      missing += fmt::format("{}proposition '{}'", missing.empty() ? "" : ", ", network.propositions[p].name);
+      missing += fmt::format("{}proposition '{}'", missing.empty() ? "" : ", ",
+                             network.propositions[p].name);
     }
   }
   for (const auto& name : network.features) {
@@ -37,8 +39,8 @@ ActionSelection::Binding ActionSelection::bind(const Network& network) const {
   }
   if (!missing.empty()) {
     throw Error(ErrorCode::config_invalid,
-                fmt::format("network '{}' ({}) reads what the world model does not provide: {}", network.name,
-                            network.file, missing));
+                fmt::format("network '{}' ({}) reads what the world model does not provide: {}",
+                            network.name, network.file, missing));
   }
   return binding;
 }
@@ -48,7 +50,8 @@ void ActionSelection::replace(std::shared_ptr<const Network> network) {
   pending_ = std::move(network);
 }
 
-CompileResult ActionSelection::reload(const std::filesystem::path& file, const CompileOptions& options) {
+CompileResult ActionSelection::reload(const std::filesystem::path& file,
+                                      const CompileOptions& options) {
   CompileResult result = compile_file(file, options);
   if (!result.network) return result;
   try {
@@ -69,7 +72,8 @@ const Selection& ActionSelection::decide() {
     selection_ = {};
     ++swaps_;
   }
-  for (const auto& [index, source] : binding_.inputs) truth_[index] = std::clamp(source(), 0.0, 1.0);
+  for (const auto& [index, source] : binding_.inputs)
+    truth_[index] = std::clamp(source(), 0.0, 1.0);
   for (std::size_t f = 0; f < binding_.features.size(); ++f) features_[f] = binding_.features[f]();
   evaluate_propositions(engine_.network(), truth_, features_);
   const Decision decision = engine_.decide(truth_);
@@ -81,7 +85,8 @@ const Selection& ActionSelection::decide() {
   const Network& net = engine_.network();
   selection_.modules.clear();
   for (Index k : decision.selected) {
-    selection_.modules.push_back({net.modules[k].name, net.modules[k].skill, &net.modules[k].parameters});
+    selection_.modules.push_back(
+        {net.modules[k].name, net.modules[k].skill, &net.modules[k].parameters});
   }
   selection_.fresh = true;
   selection_.iteration = decision.iteration;

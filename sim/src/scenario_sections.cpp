@@ -70,8 +70,7 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
           {"start", "half_duration_s", "halves", "restart_pause_s", "half_time_break_s",
            "penalty_area_limit_s", "penalty_areas", "consequence", "stuck_time_s", "stuck_speed",
            "stuck_contact_margin", "stuck_needs_both_teams", "stuck_counts_walls",
-           "dropped_ball_clearance",
-           "ball_out_inset"});
+           "dropped_ball_clearance", "ball_out_inset"});
   RefereeConfig& c = setup.config;
   if (auto v = r.choice(t, "start", where, {"in_place", "kick_off_own", "kick_off_opponent"}))
     setup.start = static_cast<RefereeSetup::Start>(*v);

@@ -222,7 +222,9 @@ TEST_F(PlayerTest, AFailedComponentsWritesDoNotCountAsUpdated) {
 }
 
 TEST_F(PlayerTest, SkillOutputsStartFromDefaultsEveryCycle) {
-  Player p(registry_, {"p", components({"MakeAlpha"}), components({"RecordingSkill", "OtherSkill"}),
+  Player p(registry_, {"p",
+                       components({"MakeAlpha"}),
+                       components({"RecordingSkill", "OtherSkill"}),
                        {"csf.model.SkillSelection"}});
   auto& selection = p.blackboard().get<csf::model::SkillSelection>();
   selection.skill = "OtherSkill";  // sets omega only
@@ -246,13 +248,15 @@ TEST_F(PlayerTest, InProcessRegistrationRefusesContradictoryDeclarations) {
     FAIL();
   } catch (const csf::Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "mock: component 'SkillKindButNoSkill' declares kind skill but does not derive from csf::Skill");
+              "mock: component 'SkillKindButNoSkill' declares kind skill but does not derive from "
+              "csf::Skill");
   }
   try {
     r.add_builtin<kernel_test::DefaultOutOfRange>("mock");
     FAIL();
   } catch (const csf::Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("invalid default value: DefaultOutOfRange: parameter 'gain' = 5"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("invalid default value: DefaultOutOfRange: parameter 'gain' = 5"));
   }
 }
 

@@ -124,8 +124,7 @@ class Announcer final : public csf::Component {
 class PathAnnouncer final : public csf::Component {
  public:
   static ComponentSpec describe() {
-    return ComponentSpec("PathAnnouncer", ComponentKind::other)
-        .provides<csf::model::SkillOutbox>();
+    return ComponentSpec("PathAnnouncer", ComponentKind::other).provides<csf::model::SkillOutbox>();
   }
   void tick(Context& ctx) override {
     csf::model::TeamMessage m;

@@ -4,14 +4,15 @@
 #include <chrono>
 #include <cmath>
 
-#include <csf/error.hpp>
 #include <fmt/format.h>
+#include <csf/error.hpp>
 
 namespace csf::strategy {
 
 void PathSharingConfig::validate() const {
   if (!(stale_after > 0.0)) throw Error(ErrorCode::parameter_range, "stale_after must be positive");
-  if (max_waypoints < 1) throw Error(ErrorCode::parameter_range, "max_waypoints must be at least 1");
+  if (max_waypoints < 1)
+    throw Error(ErrorCode::parameter_range, "max_waypoints must be at least 1");
   if (!(max_speed > 0.0)) throw Error(ErrorCode::parameter_range, "max_speed must be positive");
   if (!(max_coordinate > 0.0)) {
     throw Error(ErrorCode::parameter_range, "max_coordinate must be positive");

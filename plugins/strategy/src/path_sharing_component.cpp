@@ -18,8 +18,7 @@ const csf::ParameterBindings<PathSharingConfig>& bindings() {
           .real("stale_after", &PathSharingConfig::stale_after, "s",
                 "a teammate's path older than this is forgotten", {0.01, 60}, "stale_after")
           .integer("max_waypoints", &PathSharingConfig::max_waypoints,
-                   "an announcement with more waypoints is refused", {1, 100000},
-                   "max_waypoints")
+                   "an announcement with more waypoints is refused", {1, 100000}, "max_waypoints")
           .real("max_speed", &PathSharingConfig::max_speed, "m/s",
                 "an announcement with a faster speed is refused", {0.01, 100}, "max_speed")
           .real("max_coordinate", &PathSharingConfig::max_coordinate, "m",
