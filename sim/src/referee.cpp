@@ -368,6 +368,7 @@ Referee::Referee(World& world, RefereeConfig config) : world_(&world), config_(s
           "must be a non-negative finite number of m/s");
   require(non_negative(c.stuck_contact_margin) && c.stuck_contact_margin <= 0.5,
           "stuck_contact_margin", c.stuck_contact_margin, "must lie in [0, 0.5] m");
+  require(non_negative(c.idle_time_s), "idle_time_s", c.idle_time_s, kNonNegativeSeconds);
   require(non_negative(c.dropped_ball_clearance), "dropped_ball_clearance",
           c.dropped_ball_clearance, "must be a non-negative finite number of metres");
   const Field& field = world.config().field;
@@ -430,6 +431,7 @@ void Referee::reset_timers() {
   area_violated_.assign(n, false);
   stuck_s_ = 0.0;
   stuck_since_s_ = -1.0;
+  idle_since_s_ = -1.0;
   last_observed_s_ = world_->time();
 }
 
@@ -549,6 +551,7 @@ void Referee::check_ball_out() {
   const auto spot = place_ball_on_first_free(w, spots, config_.dropped_ball_clearance);
   stuck_s_ = 0.0;
   stuck_since_s_ = -1.0;
+  idle_since_s_ = -1.0;
   record(EventKind::ball_out, std::nullopt, -1,
          spot ? fmt::format("ball out at ({:.2f}, {:.2f}), put back at ({:.2f}, {:.2f})", ball.x,
                             ball.y, spot->x(), spot->y())
@@ -644,6 +647,16 @@ void Referee::check_stuck() {
         ball_touches_a_wall(w.config().field, {ball.x, ball.y}, r + config_.stuck_contact_margin);
   }
   const bool still = std::hypot(ball.vx, ball.vy) < config_.stuck_speed;
+  if (!still) {
+    idle_since_s_ = -1.0;
+  } else if (config_.idle_time_s > 0.0) {
+    if (idle_since_s_ < 0.0) idle_since_s_ = last_observed_s_;
+    if (w.time() - idle_since_s_ > config_.idle_time_s + kTimeEps) {
+      stuck_s_ = w.time() - idle_since_s_;  // for the event's text
+      drop_ball();
+      return;
+    }
+  }
   if (!enclosed || !still) {
     stuck_s_ = 0.0;
     stuck_since_s_ = -1.0;
@@ -663,6 +676,7 @@ void Referee::drop_ball() {
                                              config_.dropped_ball_clearance);
   stuck_s_ = 0.0;
   stuck_since_s_ = -1.0;
+  idle_since_s_ = -1.0;
   record(EventKind::dropped_ball, std::nullopt, -1,
          spot ? fmt::format("ball stuck at ({:.2f}, {:.2f}) for {:.1f} s, dropped at ({:.2f}, "
                             "{:.2f})",

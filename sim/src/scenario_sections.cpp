@@ -69,7 +69,7 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
   r.allow(t, where,
           {"start", "half_duration_s", "halves", "restart_pause_s", "half_time_break_s",
            "penalty_area_limit_s", "penalty_areas", "consequence", "stuck_time_s", "stuck_speed",
-           "stuck_contact_margin", "stuck_needs_both_teams", "stuck_counts_walls",
+           "stuck_contact_margin", "stuck_needs_both_teams", "stuck_counts_walls", "idle_time_s",
            "dropped_ball_clearance", "ball_out_inset"});
   RefereeConfig& c = setup.config;
   if (auto v = r.choice(t, "start", where, {"in_place", "kick_off_own", "kick_off_opponent"}))
@@ -98,6 +98,7 @@ void read_referee(TomlReader& r, const toml::table& t, RefereeSetup& setup) {
     c.stuck_needs_both_teams = *v;
   if (auto v = r.value<bool>(t, "stuck_counts_walls", where, "true or false"))
     c.stuck_counts_walls = *v;
+  if (auto v = r.number(t, "idle_time_s", where, 0.0, 1e6)) c.idle_time_s = *v;
 }
 
 }  // namespace csf::sim::detail

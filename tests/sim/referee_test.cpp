@@ -606,6 +606,27 @@ TEST(RefereeDroppedBall, BallPinnedAgainstTheWallByOneRobotIsStuckUnlessSwitched
   }
 }
 
+TEST(RefereeDroppedBall, ABallAtRestForIdleTimeIsDroppedEvenUntouched) {
+  World world(match_world(1, 1));
+  Referee referee(world, {.idle_time_s = 3.0});
+  referee.kick_off(Team::own);
+  world.place_ball(2.0, -1.0, 0.0, 0.0);  // still, touched by nobody
+  play(world, referee, 2.5);
+  EXPECT_TRUE(of_kind(referee, EventKind::dropped_ball).empty());
+  play(world, referee, 1.0);
+  const auto drops = of_kind(referee, EventKind::dropped_ball);
+  ASSERT_EQ(drops.size(), 1u);
+  EXPECT_GT(drops[0].t_s, 3.0);
+  EXPECT_LT(drops[0].t_s, 3.3);
+  // Switched off: never.
+  World quiet(match_world(1, 1));
+  Referee patient(quiet, {.idle_time_s = 0.0});
+  patient.kick_off(Team::own);
+  quiet.place_ball(2.0, -1.0, 0.0, 0.0);
+  play(quiet, patient, 30.0);
+  EXPECT_TRUE(of_kind(patient, EventKind::dropped_ball).empty());
+}
+
 TEST(RefereeDroppedBall, ABallTouchedByNobodyIsNotStuck) {
   World world(match_world(1, 1));
   Referee referee(world, {.stuck_time_s = 0.5});

@@ -66,7 +66,9 @@
 //    robots touch it — of both teams unless stuck_needs_both_teams is false (the paper's
 //    WaitAndBlock situation; "touch": the ball is within stuck_contact_margin of a robot's body
 //    rectangle, or held in its flippers), or — with stuck_counts_walls — one robot touches it
-//    and it touches a wall block or a pole (within the same margin). Stuck for longer than
+//    and it touches a wall block or a pole (within the same margin). A ball slower than
+//    stuck_speed for idle_time_s, touched or not, is dropped the same way (play at a
+//    standstill). Stuck for longer than
 //    stuck_time_s (uninterrupted, sampled at every observe()) the referee drops the ball: it is
 //    placed still on the nearest neutral spot with no robot body within dropped_ball_clearance of
 //    the ball's edge. Neutral spots (assumption, not from the paper or the rules): the centre spot
@@ -133,6 +135,10 @@ struct RefereeConfig {
   // robot pressing the ball into the wall blocks play as two robots do; without this a ball
   // pushed into the wall by one opponent stays there, out of everyone's view, for minutes).
   bool stuck_counts_walls = true;
+  // A ball nearly still (below stuck_speed) this long, touched or not, is dropped too (assumed:
+  // play that has come to a standstill, e.g. a ball hidden in a corner behind a cluster of
+  // robots that push against each other). 0: never.
+  double idle_time_s = 15.0;  // s, >= 0
   double dropped_ball_clearance = 0.5;  // m, >= 0: robot bodies at least this far from the
                                         // edge of a dropped or put-back ball, if possible
 
@@ -242,6 +248,7 @@ class Referee {
   std::vector<bool> area_violated_;   // per robot: this stay already recorded
   double stuck_s_ = 0.0;
   double stuck_since_s_ = -1.0;  // < 0: the ball is not stuck
+  double idle_since_s_ = -1.0;   // < 0: the ball moves
   std::vector<RefereeEvent> events_;
   std::size_t taken_ = 0;
 };
