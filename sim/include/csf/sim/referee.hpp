@@ -138,7 +138,7 @@ struct RefereeConfig {
   // A ball nearly still (below stuck_speed) this long, touched or not, is dropped too (assumed:
   // play that has come to a standstill, e.g. a ball hidden in a corner behind a cluster of
   // robots that push against each other). 0: never.
-  double idle_time_s = 15.0;  // s, >= 0
+  double idle_time_s = 15.0;            // s, >= 0
   double dropped_ball_clearance = 0.5;  // m, >= 0: robot bodies at least this far from the
                                         // edge of a dropped or put-back ball, if possible
 
