@@ -6,6 +6,7 @@
 #include <csf/model/sensors.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
+#include <csf/parameter_binding.hpp>
 #include <csf/plugin.hpp>
 #include <csf/skills/skill_parameters.hpp>
 #include <optional>
@@ -14,38 +15,40 @@
 
 namespace {
 
-using csf::ParameterSpec;
 using csf::behavior::SoccerInputsConfig;
+
+// The configuration's figures as parameters (the field is its own: a rules variant, not a
+// member one sets).
+const csf::ParameterBindings<SoccerInputsConfig>& bindings() {
+  using C = SoccerInputsConfig;
+  static const auto b =
+      csf::ParameterBindings<C>()
+          .boolean("bump_defense", &C::bump_defense, "BumpShootDefense switched on for this game")
+          .boolean("opponent_heading_tactics", &C::opponent_heading_tactics,
+                   "goalkeeper tactics (e) and (f) switched on")
+          .integer("goalkeeper_number", &C::goalkeeper_number, "shirt number of the own goalkeeper",
+                   {0, 255})
+          .real("have_ball_tolerance", &C::have_ball_tolerance, "m",
+                "margin around the flippers' mouth for have_ball", {0, 0.2}, "have_ball_tolerance")
+          .real("ball_lost_after", &C::ball_lost_after, "s",
+                "ball_seen is 0 after this long without an observation", {0.1, 60},
+                "ball_lost_after")
+          .real("stall_min_speed", &C::stall_min_speed, "m/s", "a slower command is never a stall",
+                {0.01, 3}, "stall_min_speed")
+          .real("stall_min_omega", &C::stall_min_omega, "rad/s",
+                "a slower turn command is never a stall", {0.01, 20}, "stall_min_omega")
+          .real("stall_progress", &C::stall_progress, "",
+                "stalled below this share of the commanded speed", {0.01, 0.99}, "stall_progress");
+  return b;
+}
 
 class SoccerInputs final : public csf::Component {
  public:
   static csf::ComponentSpec describe() {
-    const SoccerInputsConfig d;
     csf::ComponentSpec spec("SoccerInputs", csf::ComponentKind::strategy);
     spec.summary("Computes the propositions and features the behavior networks read");
     csf::skills::declare_field_parameter(spec);
-    spec.parameter(ParameterSpec::boolean("bump_defense", d.bump_defense,
-                                          "BumpShootDefense switched on for this game"))
-        .parameter(ParameterSpec::boolean("opponent_heading_tactics", d.opponent_heading_tactics,
-                                          "goalkeeper tactics (e) and (f) switched on"))
-        .parameter(ParameterSpec::integer("goalkeeper_number", d.goalkeeper_number,
-                                          "shirt number of the own goalkeeper")
-                       .range(0, 255))
-        .parameter(ParameterSpec::real("have_ball_tolerance", d.have_ball_tolerance, "m",
-                                       "margin around the flippers' mouth for have_ball")
-                       .range(0, 0.2))
-        .parameter(ParameterSpec::real("ball_lost_after", d.ball_lost_after, "s",
-                                       "ball_seen is 0 after this long without an observation")
-                       .range(0.1, 60))
-        .parameter(ParameterSpec::real("stall_min_speed", d.stall_min_speed, "m/s",
-                                       "a slower command is never a stall")
-                       .range(0.01, 3))
-        .parameter(ParameterSpec::real("stall_min_omega", d.stall_min_omega, "rad/s",
-                                       "a slower turn command is never a stall")
-                       .range(0.01, 20))
-        .parameter(ParameterSpec::real("stall_progress", d.stall_progress, "",
-                                       "stalled below this share of the commanded speed")
-                       .range(0.01, 0.99));
+    bindings().declare(spec, SoccerInputsConfig{});
     return spec.requires_<csf::model::WorldModel>()
         .requires_<csf::model::RoleState>()
         .requires_<csf::model::Odometry>()
@@ -57,14 +60,8 @@ class SoccerInputs final : public csf::Component {
   void configure(const csf::Parameters& p) override {
     SoccerInputsConfig config;
     config.field = csf::skills::field_of(p);
-    config.bump_defense = p.boolean("bump_defense");
-    config.opponent_heading_tactics = p.boolean("opponent_heading_tactics");
-    config.goalkeeper_number = static_cast<std::uint8_t>(p.integer("goalkeeper_number"));
-    config.have_ball_tolerance = p.real("have_ball_tolerance");
-    config.ball_lost_after = p.real("ball_lost_after");
-    config.stall_min_speed = p.real("stall_min_speed");
-    config.stall_min_omega = p.real("stall_min_omega");
-    config.stall_progress = p.real("stall_progress");
+    bindings().read(p, config);
+    bindings().validate("SoccerInputs", [&] { config.validate(); });
     inputs_.emplace(config);
   }
 

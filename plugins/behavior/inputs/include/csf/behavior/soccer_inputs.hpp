@@ -35,7 +35,7 @@ struct SoccerInputsConfig {
   double pass_request_timeout = 0.5;  // s: a teammate's pass request older than this is over
   bool bump_defense = true;           // bump_defense_enabled
   bool opponent_heading_tactics = true;
-  std::uint8_t goalkeeper_number = 1;  // the teammate that is the keeper (not a pass target)
+  int goalkeeper_number = 1;  // the teammate that is the keeper (not a pass target)
   /// Throws csf::Error(parameter_range) naming the member.
   void validate() const;
 };
