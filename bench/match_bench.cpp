@@ -1,9 +1,11 @@
 // Whole-match throughput (issue 7): CS Freiburg with the full plugin stack against the rushers,
 // on one core, as fast as it runs; prints one JSON object: simulated seconds per wall second and
-// one player cycle broken down by component (mean µs per run, field players and the keeper), and
-// the global integration's share.
+// one player cycle broken down by stage (sensors, filters, strategy, action selection, skill:
+// csf::cycle_stages) and by component (mean µs per run and per cycle), for the field players,
+// the keeper and the global integration. docs/match.md describes the fields.
 //
 //   build/release/bin/match_bench [SECONDS] [SEED]    (default 120 s, seed 1)
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <csf/cycle_stages.hpp>
 #include <csf/match/match.hpp>
 
 int main(int argc, char** argv) {
@@ -36,20 +39,32 @@ int main(int argc, char** argv) {
   out["score"] = {match.score().own, match.score().opponent};
   auto breakdown = [&](const std::vector<int>& numbers) {
     std::map<std::string, std::pair<double, std::uint64_t>> sum;  // ns, runs
+    std::map<std::string, csf::CycleStage> stage_of;
+    std::array<double, csf::kCycleStageCount> stage_ns{};
     double cycle_ns = 0.0;
     for (int n : numbers) {
       for (const auto& t : match.timings(n)) {
         sum[t.component].first += static_cast<double>(t.total_ns);
         sum[t.component].second += t.runs;
+        stage_of[t.component] = t.stage;
+        stage_ns[static_cast<std::size_t>(t.stage)] += static_cast<double>(t.total_ns);
         cycle_ns += static_cast<double>(t.total_ns);
       }
     }
+    // Mean over every cycle of every player of this kind: a skill that ran in a tenth of the
+    // cycles counts a tenth of its time per run, so the stages add up to cycle_us.
+    const double cycles = static_cast<double>(match.cycle() * numbers.size());
     nlohmann::json j;
     for (const auto& [name, v] : sum) {
       j["mean_us_per_run"][name] = v.second ? v.first / 1e3 / static_cast<double>(v.second) : 0.0;
-      j["us_per_cycle"][name] = v.first / 1e3 / static_cast<double>(match.cycle() * numbers.size());
+      j["us_per_cycle"][name] = v.first / 1e3 / cycles;
+      j["stage"][name] = csf::to_string(stage_of[name]);
     }
-    j["cycle_us"] = cycle_ns / 1e3 / static_cast<double>(match.cycle() * numbers.size());
+    for (const auto stage : csf::kCycleStages) {
+      j["stages_us_per_cycle"][csf::to_string(stage)] =
+          stage_ns[static_cast<std::size_t>(stage)] / 1e3 / cycles;
+    }
+    j["cycle_us"] = cycle_ns / 1e3 / cycles;
     return j;
   };
   out["field_player"] = breakdown({2, 3, 4});

@@ -14,12 +14,14 @@ add_library(csf_kernel SHARED
   src/player.cpp
   src/clock.cpp
   src/cycle_runner.cpp
+  src/cycle_stages.cpp
   src/log.cpp
   src/config.cpp
   src/transport.cpp
   src/in_process_bus.cpp
   src/suggest.cpp
   src/features.cpp
+  src/file_watch.cpp
   src/model_registration.cpp
 )
 add_library(csf::kernel ALIAS csf_kernel)

@@ -18,6 +18,7 @@ add_library(csf_sim STATIC
   src/channel.cpp
   # What simulated sensor plugins read, and the host running kernel players in the world.
   src/sensor_link.cpp
+  src/field_frame.cpp
   src/team_host.cpp
 )
 add_library(csf::sim ALIAS csf_sim)

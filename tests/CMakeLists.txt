@@ -13,7 +13,9 @@ add_executable(kernel_tests
   kernel/config_test.cpp
   kernel/harness_test.cpp
   kernel/transport_test.cpp
-  kernel/toml_reader_test.cpp)
+  kernel/toml_reader_test.cpp
+  kernel/cycle_stages_test.cpp
+  kernel/file_watch_test.cpp)
 target_link_libraries(kernel_tests PRIVATE csf::kernel csf::toml_reader csf::testing GTest::gtest_main GTest::gmock csf_warnings)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kernel_tests PRIVATE
@@ -46,7 +48,8 @@ gtest_discover_tests(network_tests DISCOVERY_MODE PRE_TEST)
 add_executable(cli_tests apps/cli_test.cpp apps/lint_cli_test.cpp apps/sim_cli_test.cpp
   apps/fuse_cli_test.cpp
   apps/field_cli_test.cpp
-  apps/match_cli_test.cpp)
+  apps/match_cli_test.cpp
+  apps/report_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE csf::sim GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE
@@ -87,6 +90,7 @@ add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.c
   sim/referee_test.cpp
   sim/render_test.cpp
   sim/team_host_test.cpp
+  sim/field_frame_test.cpp
   sim/field_outline_test.cpp)
 target_compile_definitions(sim_tests PRIVATE "CSF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_compile_definitions(sim_tests PRIVATE CSF_SIM_SENSORS_PLUGIN="$<TARGET_FILE:csf_sim_sensors>")
@@ -143,3 +147,9 @@ target_compile_definitions(match_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD
                                                CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
 add_dependencies(match_tests csf_all_plugins)
 gtest_discover_tests(match_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
+
+# csf report --plots on a hand-written log: no match is played, no plugin is needed.
+add_executable(report_plot_tests match/report_plots_test.cpp)
+target_link_libraries(report_plot_tests PRIVATE csf::match GTest::gtest_main csf_warnings)
+target_include_directories(report_plot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(report_plot_tests DISCOVERY_MODE PRE_TEST)

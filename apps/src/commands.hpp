@@ -84,6 +84,8 @@ int match_command(const MatchCommandOptions& options);
 struct ReportOptions {
   std::filesystem::path log;
   OutputFormat format = OutputFormat::text;
+  std::filesystem::path plots;  // --plots: write the pictures here; empty: none
+  double trace_seconds = 60.0;  // --trace-seconds: window of one trace picture; 0: per half
 };
 int report_command(const ReportOptions& options);
 

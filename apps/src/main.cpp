@@ -110,8 +110,11 @@ int main(int argc, char** argv) {
       match_cmd->add_option("--halves", match_halves, "Number of halves (default 2)")
           ->check(CLI::Range(1, 10));
   auto* match_opponent_opt =
-      match_cmd->add_option("--opponent", match_opponent, "rushers (default) or none")
-          ->check(CLI::IsMember({"rushers", "none"}));
+      match_cmd
+          ->add_option("--opponent", match_opponent,
+                       "rushers (default), freiburg (a second CS Freiburg team, the same stack "
+                       "in a mirrored field frame) or none")
+          ->check(CLI::IsMember({"rushers", "freiburg", "none"}));
   auto* match_field_opt = match_cmd->add_option("--field", match_field, "2001 (default) or 2002")
                               ->check(CLI::IsMember({"2001", "2002"}));
   match_cmd->add_option("--log", match.log,
@@ -120,8 +123,8 @@ int main(int argc, char** argv) {
                         "Plugin directory, searched before the default ones (repeatable)");
   match_cmd->add_flag("--realtime", match.realtime, "Run at the speed of the wall clock");
   match_cmd->add_flag("--watch", match.watch,
-                      "Recompile changed network files between cycles (a broken file is "
-                      "reported and the old network keeps running)");
+                      "Reload changed network and role-field files between cycles (a broken "
+                      "file is reported and the old version keeps running)");
   match_cmd->add_flag("-q,--quiet", match.quiet, "No progress on stderr");
 
   csf::app::ReportOptions report;
@@ -129,10 +132,22 @@ int main(int argc, char** argv) {
   auto* report_cmd = app.add_subcommand(
       "report",
       "Compute from a match log: score, roles (Table I), skills per role (Table II), ball "
-      "filter, localization error, real-time factor");
+      "filter, localization error, real-time factor; with --plots, pictures of it");
   report_cmd->add_option("LOG", report.log, "Match log (csf match --log)")->required();
   report_cmd->add_option("--format", report_format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  report_cmd->add_option(
+      "--plots", report.plots,
+      "Also write PNG pictures into this directory (created if missing): traces_h<half>_<start "
+      "s>.png (true ball, global model's ball, own players, opponents pale; like Fig. 18), "
+      "roles.png (role timeline of the field players with goals and referee events), "
+      "skills.png (module shares per role); the files are listed after the report");
+  report_cmd
+      ->add_option("--trace-seconds", report.trace_seconds,
+                   "Simulated seconds in one trace picture, counted from the start of each half "
+                   "(0: one picture per half; otherwise at least 1)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 
   csf::app::LogDumpOptions log_dump;

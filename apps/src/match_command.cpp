@@ -1,4 +1,5 @@
-// csf match: CS Freiburg against an opponent in the simulator, headless (docs/match.md).
+// csf match: CS Freiburg against an opponent (the rushers, a second CS Freiburg team, or none)
+// in the simulator, headless (docs/match.md).
 #include <fmt/format.h>
 
 #include <chrono>

@@ -1,10 +1,13 @@
-// csf report LOG and csf log dump LOG (docs/match.md).
+// csf report LOG [--plots DIR] and csf log dump LOG (docs/match.md).
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include <csf/error.hpp>
 #include <csf/match/report.hpp>
+#include <csf/match/report_plots.hpp>
 
 #include "commands.hpp"
 
@@ -13,11 +16,32 @@ namespace csf::app {
 int report_command(const ReportOptions& options) {
   try {
     const match::MatchLogData log = match::read_match_log(options.log);
-    const match::Report report = match::compute_report(log);
+    match::Report report;
+    try {
+      report = match::compute_report(log);
+    } catch (const nlohmann::json::exception& e) {  // a key missing or of the wrong type
+      throw Error(ErrorCode::config_invalid,
+                  fmt::format("{}: a cycle line lacks what the report needs: {}",
+                              options.log.string(), e.what()));
+    }
+    // The pictures first: if they cannot be written, the error is the last thing printed.
+    std::vector<std::filesystem::path> plots;
+    if (!options.plots.empty()) {
+      plots = match::write_plots(log, options.plots, {.trace_seconds = options.trace_seconds});
+    }
     if (options.format == OutputFormat::json) {
-      fmt::print("{}\n", match::to_json(report).dump(2));
+      nlohmann::json j = match::to_json(report);
+      if (!options.plots.empty()) {
+        j["plots"] = nlohmann::json::array();
+        for (const auto& p : plots) j["plots"].push_back(p.string());
+      }
+      fmt::print("{}\n", j.dump(2));
     } else {
       fmt::print("{}", match::to_text(report));
+      if (!options.plots.empty()) {
+        fmt::print("\npictures written ({}):\n", plots.size());
+        for (const auto& p : plots) fmt::print("  {}\n", p.string());
+      }
     }
     return 0;
   } catch (const Error& e) {

@@ -17,7 +17,8 @@ struct Player::Unit {
   std::string name;        // the instance's (ComponentConfig::instance_name())
   std::uint64_t runs = 0;  // ticks (timings())
   std::int64_t total_ns = 0;
-  std::optional<Context> context;  // bound once the blackboard has every slot
+  std::optional<Context> context;           // bound once the blackboard has every slot
+  CycleStage stage = CycleStage::strategy;  // set once every component is instantiated
   const ComponentSpec& spec() const { return instance.type->spec; }
 };
 
@@ -107,6 +108,15 @@ Player::Player(const ComponentRegistry& registry, const PlayerSetup& setup) : na
       inputs.push_back(id);
     }
     order_ = build_schedule(nodes, inputs);
+    std::vector<const ComponentSpec*> specs;
+    for (auto* list : {&units_, &skills_}) {
+      for (const auto& u : *list) specs.push_back(&u.spec());
+    }
+    const auto stages = cycle_stages(specs);
+    std::size_t k = 0;
+    for (auto* list : {&units_, &skills_}) {
+      for (auto& u : *list) u.stage = stages[k++];
+    }
   } catch (const Error& e) {
     throw fail(e);
   }
@@ -135,9 +145,11 @@ std::vector<std::string> Player::schedule() const {
 std::vector<ComponentTiming> Player::timings() const {
   std::vector<ComponentTiming> out;
   for (std::size_t i : order_) {
-    if (i < units_.size()) out.push_back({units_[i].name, units_[i].runs, units_[i].total_ns});
+    if (i < units_.size()) {
+      out.push_back({units_[i].name, units_[i].runs, units_[i].total_ns, units_[i].stage});
+    }
   }
-  for (const auto& s : skills_) out.push_back({s.name, s.runs, s.total_ns});
+  for (const auto& s : skills_) out.push_back({s.name, s.runs, s.total_ns, s.stage});
   return out;
 }
 

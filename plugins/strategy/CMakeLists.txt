@@ -46,12 +46,14 @@ if(CSF_BUILD_TESTS)
   add_executable(csf_strategy_test
     test/components_test.cpp
     test/team_negotiation_test.cpp
-    test/fallback_test.cpp)
+    test/fallback_test.cpp
+    test/role_utilities_watch_test.cpp)
   target_link_libraries(csf_strategy_test PRIVATE csf::testing csf_strategy_logic csf::planning
                                                   GTest::gtest_main csf_warnings)
   target_compile_definitions(csf_strategy_test PRIVATE
     CSF_STRATEGY_PLUGIN="$<TARGET_FILE:csf_strategy>"
-    CSF_STRATEGY_DATA_DIR="${CSF_STRATEGY_DATA_DIR}")
+    CSF_STRATEGY_DATA_DIR="${CSF_STRATEGY_DATA_DIR}"
+    CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions")
   add_dependencies(csf_strategy_test csf_strategy)
   gtest_discover_tests(csf_strategy_test DISCOVERY_MODE PRE_TEST)
 endif()

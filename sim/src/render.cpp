@@ -442,10 +442,12 @@ std::vector<std::vector<Vector2d>> split_at_jumps(const std::vector<TimedPoint>&
 }
 
 void draw_trace(cairo_t* cr, const Scene& scene, const std::vector<Snapshot>& run,
-                const RenderOptions& options) {
+                const std::vector<Layer>& underlays, const RenderOptions& options) {
   Painter p(cr, scene.field, options);
   p.field();
   p.fade(0.3);  // the field recedes, the paths stand out
+  for (const Layer& l : underlays) detail::paint_heatmap(cr, scene.field, options, l);
+  for (const Layer& l : underlays) p.layer(l);
   std::size_t robots = 0;
   for (const Snapshot& s : run) robots = std::max(robots, s.robots.size());
   const double robot_px = p.px(0.035, 2.5), ball_px = p.px(0.025, 2.0);
@@ -557,12 +559,22 @@ void render_state_svg(const Scene& scene, const Snapshot& state, const std::vect
 
 void render_trace_png(const Scene& scene, const std::vector<Snapshot>& run,
                       const std::filesystem::path& file, const RenderOptions& options) {
-  write_png(scene.field, file, options, [&](cairo_t* cr) { draw_trace(cr, scene, run, options); });
+  write_png(scene.field, file, options,
+            [&](cairo_t* cr) { draw_trace(cr, scene, run, {}, options); });
+}
+
+void render_trace_png(const Scene& scene, const std::vector<Snapshot>& run,
+                      const std::vector<Layer>& underlays, const std::filesystem::path& file,
+                      const RenderOptions& options) {
+  for (const Layer& l : underlays) detail::check_heatmap(l);  // before a file is created
+  write_png(scene.field, file, options,
+            [&](cairo_t* cr) { draw_trace(cr, scene, run, underlays, options); });
 }
 
 void render_trace_svg(const Scene& scene, const std::vector<Snapshot>& run,
                       const std::filesystem::path& file, const RenderOptions& options) {
-  write_svg(scene.field, file, options, [&](cairo_t* cr) { draw_trace(cr, scene, run, options); });
+  write_svg(scene.field, file, options,
+            [&](cairo_t* cr) { draw_trace(cr, scene, run, {}, options); });
 }
 
 }  // namespace csf::sim

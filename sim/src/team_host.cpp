@@ -24,7 +24,8 @@ struct TeamHost::Hosted {
   Address address;
   std::unique_ptr<Player> player;
   std::optional<TeamEndpoint> endpoint;
-  std::optional<SuiteSensorSource> sensors;  // robot players only
+  std::optional<SuiteSensorSource> suite;     // robot players only: the world's sensors
+  std::optional<FramedSensorSource> sensors;  // the same in the host's field frame
   // Filled by the transport's handler whenever it delivers; moved into the inbox by step().
   std::vector<model::TeamMessage> arrived;
   // Components whose failure makes their output untrustworthy for the host.
@@ -142,8 +143,12 @@ std::vector<std::string> HostCycle::failures() const {
 }
 
 TeamHost::TeamHost(World& world, SensorSuite& sensors, TeamTransport& transport,
-                   const ComponentRegistry& registry)
-    : world_(&world), sensors_(&sensors), transport_(&transport), registry_(&registry) {
+                   const ComponentRegistry& registry, FieldFrame frame)
+    : world_(&world),
+      sensors_(&sensors),
+      transport_(&transport),
+      registry_(&registry),
+      frame_(frame) {
   // Registered now so that a setup may name it as an input before any plugin mentioned it.
   (void)representation_id<SimulatedRobot>();
 }
@@ -196,7 +201,10 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   hosted->address = address;
   hosted->player = std::make_unique<Player>(*registry_, setup);  // throws naming the player
   hosted->endpoint.emplace(*transport_, address);
-  if (robot >= 0) hosted->sensors.emplace(*sensors_, robot);
+  if (robot >= 0) {
+    hosted->suite.emplace(*sensors_, robot);
+    hosted->sensors.emplace(*hosted->suite, frame_);  // points into *hosted: stable address
+  }
   hosted->motion_providers = d.motion_providers;
   hosted->outbox_providers = d.outbox_providers;
   hosted->role_outbox_providers = d.role_outbox_providers;
@@ -225,6 +233,13 @@ Player& TeamHost::player(Address address) {
 }
 
 HostCycle TeamHost::step() {
+  HostCycle out = run_cycle();
+  // 6. Physics.
+  world_->step_cycle();
+  return out;
+}
+
+HostCycle TeamHost::run_cycle() {
   HostCycle out;
   out.cycle = cycle_;
   out.time = now();
@@ -266,8 +281,6 @@ HostCycle TeamHost::step() {
     publish_outbox(*players_[i], out.players[i], out.time);
     if (players_[i]->robot >= 0) apply_command(*players_[i], out.players[i]);
   }
-  // 6. Physics.
-  world_->step_cycle();
   ++cycle_;
   return out;
 }

@@ -39,6 +39,27 @@ TEST(MatchCli, PlaysAShortMatchWritesTheLogAndReportsIt) {
   fs::remove(log);
 }
 
+TEST(MatchCli, PlaysCsFreiburgAgainstASecondCsFreiburgTeam) {
+  auto r = run("match --help");
+  EXPECT_NE(r.out.find("freiburg"), std::string::npos) << r.out;
+  const fs::path log = fs::temp_directory_path() / "csf_match_cli_freiburg.log";
+  r = run(
+      fmt::format("match --opponent freiburg --seconds 3 --halves 1 --quiet --plugins {} --log {}",
+                  CSF_BUILD_PLUGIN_DIR, log.string()));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("(CS Freiburg : freiburg)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 component failures"), std::string::npos) << r.out;
+  r = run(fmt::format("log dump {}", log.string()), false);
+  ASSERT_EQ(r.status, 0);
+  const auto header = nlohmann::json::parse(r.out.substr(0, r.out.find('\n')));
+  EXPECT_EQ(header.at("opponent"), "freiburg");
+  const std::size_t second = r.out.find('\n') + 1;
+  const auto cycle = nlohmann::json::parse(r.out.substr(second, r.out.find('\n', second) - second));
+  ASSERT_EQ(cycle.at("opponents").size(), 4u);
+  EXPECT_GT(cycle.at("opponents")[0][0].get<double>(), 3.5);  // its keeper at its goal, +x
+  fs::remove(log);
+}
+
 TEST(MatchCli, BadOptionsAndFilesAreClearErrors) {
   auto r = run("match --opponent martians");
   EXPECT_NE(r.status, 0);

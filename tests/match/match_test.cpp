@@ -2,10 +2,12 @@
 // refereed; its log written as it runs and read back (also after a kill); the report's figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
 
 #include <csf/error.hpp>
 #include <csf/match/match.hpp>
@@ -153,6 +155,68 @@ TEST(Report, ComputesTheTablesFromTheLog) {
   EXPECT_TRUE(json.at("localization").contains("mean_error_deg"));
 }
 
+// CS Freiburg against a second CS Freiburg team (robots 4–7, the mirrored field frame): both
+// run the whole stack without a failure, both localize in their own frames (their world models'
+// poses, turned back into the world's frame, match the truth), both go for the ball and both
+// goalkeepers keep to their own goals. LineLocalization uses only the odometry's increments and
+// no goal colours; Monte-Carlo localization weighs the goals' colours, so a wrong mirror of
+// the goal sensor shows there.
+class FreiburgAgainstFreiburg
+    : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(FreiburgAgainstFreiburg, BothTeamsPlayInTheirOwnFrames) {
+  MatchOptions o = short_match(25.0);
+  o.opponent = "freiburg";
+  o.field = GetParam().first;
+  o.localization = GetParam().second;
+  Match m(o);
+  const Eigen::Vector2d own_goal(-4.5, 0.0), other_goal(4.5, 0.0);
+  double own_closest = 1e9, other_closest = 1e9, own_keeper_off = 0.0, other_keeper_off = 0.0;
+  long cycles = 0, own_localized = 0, other_localized = 0, other_roles_unique = 0;
+  while (m.step()) {
+    ++cycles;
+    ASSERT_EQ(m.players().size(), 4u);
+    ASSERT_EQ(m.opponent_players().size(), 4u);
+    const auto truth = m.true_opponents();
+    ASSERT_EQ(truth.size(), 4u);
+    const Eigen::Vector2d ball = m.true_ball();
+    for (int i = 0; i < 4; ++i) {
+      const auto& own = m.players()[static_cast<std::size_t>(i)];
+      const auto& other = m.opponent_players()[static_cast<std::size_t>(i)];
+      // The log's opponents are the true world poses, the same as the second team's truth.
+      EXPECT_EQ(other.truth.x, truth[static_cast<std::size_t>(i)].x);
+      own_closest = std::min(own_closest, (own.truth.position() - ball).norm());
+      other_closest = std::min(other_closest, (other.truth.position() - ball).norm());
+      own_localized +=
+          own.localized && (own.believed.position() - own.truth.position()).norm() < 0.3;
+      other_localized +=
+          other.localized && (other.believed.position() - other.truth.position()).norm() < 0.3;
+    }
+    EXPECT_EQ(m.players()[0].role, "goalkeeper");
+    EXPECT_EQ(m.opponent_players()[0].role, "goalkeeper");
+    std::set<std::string> roles;
+    for (std::size_t i = 1; i < 4; ++i) roles.insert(m.opponent_players()[i].role);
+    other_roles_unique += roles.size() == 3 && !roles.contains("none");
+    own_keeper_off = std::max(own_keeper_off, (m.players()[0].truth.position() - own_goal).norm());
+    other_keeper_off = std::max(other_keeper_off, (truth[0].position() - other_goal).norm());
+  }
+  EXPECT_EQ(cycles, 249);
+  EXPECT_EQ(m.failures(), 0u) << (m.first_failures().empty() ? "" : m.first_failures().front());
+  EXPECT_LT(own_closest, 0.5);
+  EXPECT_LT(other_closest, 0.5);
+  // Nearly always within 0.3 m of the truth (a wrong mirror puts a player metres off).
+  EXPECT_GT(own_localized, cycles * 4 * 3 / 4);
+  EXPECT_GT(other_localized, cycles * 4 * 3 / 4);
+  EXPECT_GT(other_roles_unique, cycles * 9 / 10);
+  EXPECT_LT(own_keeper_off, 1.8);
+  EXPECT_LT(other_keeper_off, 1.8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Match, FreiburgAgainstFreiburg,
+                         ::testing::Values(std::pair{"2001", "LineLocalization"},
+                                           std::pair{"2002", "MonteCarloLocalization"}),
+                         [](const auto& p) { return std::string("field_") + p.param.first; });
+
 TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
   MatchOptions o = short_match(10.0);
   o.opponent = "martians";
@@ -176,6 +240,9 @@ TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   EXPECT_DOUBLE_EQ(o.half_seconds, 30.0);
   EXPECT_EQ(o.opponent, "none");
   EXPECT_EQ(o.field, "2002");
+  std::ofstream(file) << "opponent = \"freiburg\"\n";
+  EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
+  EXPECT_EQ(o.opponent, "freiburg");
   std::ofstream(file) << "seed = 9\nsecnds = 30\nopponent = \"martians\"\n";
   MatchOptions p;
   const auto problems = csf::match::read_match_config(file, p);

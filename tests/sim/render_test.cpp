@@ -443,6 +443,26 @@ TEST_F(RenderTest, TracePngShowsARobotsPathInItsTeamColour) {
                           colours::ball));
 }
 
+TEST_F(RenderTest, TraceUnderlaysAreDrawnUnderThePaths) {
+  // A red bar across the robot's path along y = 1: red beside the path, the path over it.
+  WorldConfig config;
+  const std::vector<Snapshot> run = straight_run(config);
+  const Scene scene = csf::sim::scene_of(config);
+  csf::sim::Layer bar;
+  bar.colour = {1.0, 0.0, 0.0, 1.0};
+  bar.line_width_m = 0.08;
+  bar.segments.push_back({{-2.0, 0.5}, {-2.0, 1.5}});
+  const fs::path png = file("underlay.png");
+  csf::sim::render_trace_png(scene, run, {bar}, png);
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {-2.0, 0.7}), bar.colour));
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {-2.0, 1.3}), bar.colour));
+  EXPECT_TRUE(same_colour(colour_at(png, scene.field, {-2.0, 1.0}), colours::own));
+  // Without the underlay the same picture as the plain trace.
+  csf::sim::render_trace_png(scene, run, {}, file("a.png"));
+  csf::sim::render_trace_png(scene, run, file("b.png"));
+  EXPECT_EQ(read_all(file("a.png")), read_all(file("b.png")));
+}
+
 TEST_F(RenderTest, TeamMatesGetDistinctShades) {
   WorldConfig config;
   for (int i = 0; i < 4; ++i) {

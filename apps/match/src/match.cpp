@@ -16,6 +16,7 @@
 #include <csf/planning/planner.hpp>
 #include <csf/plugin_loader.hpp>
 #include <csf/registry.hpp>
+#include <csf/sim/field_frame.hpp>
 #include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 #include <csf/transport.hpp>
@@ -49,8 +50,8 @@ void MatchOptions::validate() const {
   auto fail = [](const std::string& what) { throw Error(ErrorCode::config_invalid, what); };
   if (!(half_seconds > 0.0)) fail(fmt::format("seconds must be positive, not {}", half_seconds));
   if (halves < 1 || halves > 10) fail(fmt::format("halves must be in [1, 10], not {}", halves));
-  if (opponent != "rushers" && opponent != "none") {
-    fail(fmt::format("unknown opponent '{}'; known: rushers, none", opponent));
+  if (opponent != "rushers" && opponent != "freiburg" && opponent != "none") {
+    fail(fmt::format("unknown opponent '{}'; known: rushers, freiburg, none", opponent));
   }
   if (field != "2001" && field != "2002") {
     fail(fmt::format("unknown field '{}'; known: 2001, 2002", field));
@@ -64,18 +65,33 @@ void MatchOptions::validate() const {
   }
 }
 
+// One CS Freiburg team in the world: its robots (goalkeeper first), its own bus and host (its
+// messages are its own), and the field frame its players work in — the world's for the own
+// team, mirrored for a second CS Freiburg team, which defends +x while its stack assumes its
+// own goal at −x (csf/sim/field_frame.hpp).
+struct FreiburgTeam {
+  sim::Team side = sim::Team::own;
+  model::TeamId team = 0;  // the team field of its addresses
+  std::string prefix;      // of its robots' names
+  int first_robot = 0;     // the world index of its goalkeeper; field players follow
+  sim::FieldFrame frame;
+  std::optional<InProcessBus> bus;
+  std::optional<sim::TeamHost> host;
+  sim::HostCycle last;
+  std::vector<PlayerView> views;
+};
+
 struct Match::Impl {
   MatchOptions options;
   ComponentRegistry registry;
   std::optional<sim::World> world;
   std::optional<sim::SensorSuite> sensors;
-  std::optional<InProcessBus> bus;
-  std::optional<sim::TeamHost> host;
+  FreiburgTeam own;
+  std::optional<FreiburgTeam> second;  // opponent "freiburg"
   std::optional<sim::Referee> referee;
-  std::vector<int> rushers;  // robot indices
+  std::vector<int> rushers;    // robot indices
+  std::vector<int> opponents;  // robot indices of Team::opponent (rushers or the second team)
   RusherConfig rusher_config;
-  sim::HostCycle last;
-  std::vector<PlayerView> views;
   Eigen::Vector2d ball_at_sensing = Eigen::Vector2d::Zero();
   std::vector<model::Pose2D> opponents_at_sensing;
   std::vector<sim::RefereeEvent> new_events;
@@ -83,9 +99,13 @@ struct Match::Impl {
   std::vector<std::string> first_failures;
 
   void build();
-  PlayerSetup field_setup(int robot, const model::Pose2D& start, const dsl::Network& network,
-                          const std::filesystem::path& file) const;
-  void observe_players(const std::vector<model::Pose2D>& sensed);
+  void add_robots(sim::WorldConfig& config, FreiburgTeam& team) const;
+  void add_players(FreiburgTeam& team, std::uint64_t bus_seed, const dsl::Network& field_network,
+                   const dsl::Network& keeper_network);
+  PlayerSetup field_setup(int robot, int shirt, const model::Pose2D& start,
+                          const dsl::Network& network, const std::filesystem::path& file) const;
+  void count_failures(const sim::HostCycle& cycle);
+  void observe_players(FreiburgTeam& team, const std::vector<model::Pose2D>& sensed) const;
 };
 
 Match::Match(MatchOptions options) : impl_(std::make_unique<Impl>()) {
@@ -106,14 +126,8 @@ void Match::Impl::build() {
   }
   sim::WorldConfig config;
   config.field = sim::Field::of_rules(options.field);
-  for (int i = 0; i < kTeamSize; ++i) {
-    sim::RobotConfig r;
-    r.name = i == 0 ? "freiburg-keeper" : fmt::format("freiburg-{}", i + 1);
-    r.team = sim::Team::own;
-    if (i == 0) r.limits.max_speed = 1.5;  // the keeper's intercept (skills_goalkeeper.md)
-    r.pose = {-1.0 - 0.8 * i, -1.8, 0.0};  // anywhere free: the kick-off places them
-    config.robots.push_back(r);
-  }
+  own.prefix = "freiburg";
+  add_robots(config, own);
   if (options.opponent == "rushers") {
     for (int i = 0; i < kTeamSize; ++i) {
       sim::RobotConfig r;
@@ -125,44 +139,86 @@ void Match::Impl::build() {
       rushers.push_back(static_cast<int>(config.robots.size()));
       config.robots.push_back(r);
     }
+    opponents = rushers;
+  } else if (options.opponent == "freiburg") {
+    FreiburgTeam& b = second.emplace();
+    b.side = sim::Team::opponent;
+    b.team = 1;
+    b.prefix = "freiburg-b";
+    b.frame = sim::FieldFrame::mirrored();
+    add_robots(config, b);
+    for (int i = 0; i < kTeamSize; ++i) opponents.push_back(b.first_robot + i);
   }
   rusher_config.speed = options.rusher_speed;
   world.emplace(config);
   sim::RefereeConfig rules;
   rules.half_duration_s = options.half_seconds;
   rules.halves = options.halves;
-  rules.goalkeepers = {0};
-  if (!rushers.empty()) rules.goalkeepers.push_back(rushers.front());
+  rules.goalkeepers = {own.first_robot};
+  if (!opponents.empty()) rules.goalkeepers.push_back(opponents.front());
   referee.emplace(*world, rules);
   referee->kick_off(sim::Team::own);  // places every robot: the starts the filters begin from
 
   sim::SensorConfig sensing;
   sensing.mounts = {sim::kGoalkeeperMount};  // robot 0
+  if (second) {
+    sensing.mounts.resize(static_cast<std::size_t>(second->first_robot) + 1, sensing.default_mount);
+    sensing.mounts.back() = sim::kGoalkeeperMount;
+  }
   sensors.emplace(*world, sensing, options.seed);
-  bus.emplace(options.seed);
-  host.emplace(*world, *sensors, *bus, registry);
 
+  const auto field_network = compile(options.networks / "field_player.ebn");
+  const auto keeper_network = compile(options.networks / "goalkeeper.ebn");
+  add_players(own, options.seed, *field_network, *keeper_network);
+  // Another seed for the second team's channel: its losses are not a copy of the own team's.
+  if (second) {
+    add_players(*second, options.seed ^ 0x9E3779B97F4A7C15ULL, *field_network, *keeper_network);
+  }
+}
+
+void Match::Impl::add_robots(sim::WorldConfig& config, FreiburgTeam& team) const {
+  team.first_robot = static_cast<int>(config.robots.size());
+  for (int i = 0; i < kTeamSize; ++i) {
+    sim::RobotConfig r;
+    r.name = i == 0 ? team.prefix + "-keeper" : fmt::format("{}-{}", team.prefix, i + 1);
+    r.team = team.side;
+    if (i == 0) r.limits.max_speed = 1.5;  // the keeper's intercept (skills_goalkeeper.md)
+    // Anywhere free (the kick-off places them), in the team's own half.
+    r.pose = team.frame.to_world(model::Pose2D{-1.0 - 0.8 * i, -1.8, 0.0});
+    config.robots.push_back(r);
+  }
+}
+
+void Match::Impl::add_players(FreiburgTeam& team, std::uint64_t bus_seed,
+                              const dsl::Network& field_network,
+                              const dsl::Network& keeper_network) {
+  team.bus.emplace(bus_seed);
+  team.host.emplace(*world, *sensors, *team.bus, registry, team.frame);
   const std::filesystem::path field_file = options.networks / "field_player.ebn";
   const std::filesystem::path keeper_file = options.networks / "goalkeeper.ebn";
-  const auto field_network = compile(field_file);
-  const auto keeper_network = compile(keeper_file);
   for (int i = 0; i < kTeamSize; ++i) {
     const bool keeper = i == 0;
-    host->add_robot_player(
-        i, {0, static_cast<model::PlayerId>(i + 1)},
-        field_setup(i, world->robot(i).pose, keeper ? *keeper_network : *field_network,
+    const int robot = team.first_robot + i;
+    // The kick-off pose as the player knows it: in its own field frame.
+    const model::Pose2D start = team.frame.to_player(world->robot(robot).pose);
+    team.host->add_robot_player(
+        robot, {team.team, static_cast<model::PlayerId>(i + 1)},
+        field_setup(robot, i + 1, start, keeper ? keeper_network : field_network,
                     keeper ? keeper_file : field_file));
   }
   PlayerSetup integration;
-  integration.name = "global-integration";
+  integration.name =
+      team.prefix == "freiburg" ? "global-integration" : team.prefix + "-global-integration";
   integration.components = {ComponentConfig{"GlobalIntegration", {}}};
-  host->add_offfield_player({0, model::kGlobalIntegrator}, integration);
+  team.host->add_offfield_player({team.team, model::kGlobalIntegrator}, integration);
 }
 
-PlayerSetup Match::Impl::field_setup(int robot, const model::Pose2D& start,
+// `robot` is the world's index (its name, its localization's seed), `shirt` the shirt number;
+// `start` is the kick-off pose in the player's own field frame.
+PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& start,
                                      const dsl::Network& network,
                                      const std::filesystem::path& file) const {
-  const std::int64_t number = robot + 1;
+  const std::int64_t number = shirt;
   PlayerSetup setup;
   setup.name = world->robot_config(robot).name;
   const ParameterValue field = options.field;
@@ -174,12 +230,12 @@ PlayerSetup Match::Impl::field_setup(int robot, const model::Pose2D& start,
       {options.localization,
        {param("field", field), param("start_x", start.x), param("start_y", start.y),
         param("start_theta", start.theta),
-        param("seed", static_cast<std::int64_t>(options.seed % 1000000) * 10 + number)}},
+        param("seed", static_cast<std::int64_t>(options.seed % 1000000) * 10 + robot + 1)}},
       {"PlayerExtraction", {param("field", field)}},
       {"LocalWorldModel", {param("player", number)}},
       {"ObservationReporter", {}},
       {"CompetenceFallback", {param("player", number)}},
-      {"RoleUtilities", {param("player", number)}},
+      {"RoleUtilities", {param("player", number), param("watch", options.watch)}},
       {"RoleNegotiation", {}},
       {"PathSharing", {}},
       {"SoccerInputs", {param("field", field), param("bump_defense", options.bump_defense)}},
@@ -200,39 +256,51 @@ PlayerSetup Match::Impl::field_setup(int robot, const model::Pose2D& start,
 bool Match::step() {
   Impl& m = *impl_;
   if (m.referee->finished()) return false;
-  // The opponents act on the world as it is now; the own players sense it in host.step().
+  // The opponents act on the world as it is now; the own players sense it in run_cycle().
   const auto commands = rusher_commands(*m.world, m.rushers, m.rusher_config);
   for (std::size_t k = 0; k < m.rushers.size(); ++k)
     m.world->set_command(m.rushers[k], commands[k]);
   std::vector<model::Pose2D> sensed;
-  for (int i = 0; i < kTeamSize; ++i) sensed.push_back(m.world->robot(i).pose);
+  for (int r = 0; r < m.world->robot_count(); ++r) sensed.push_back(m.world->robot(r).pose);
   const sim::BallState b = m.world->ball();
   m.ball_at_sensing = {b.x, b.y};
   m.opponents_at_sensing.clear();
-  for (int r : m.rushers) m.opponents_at_sensing.push_back(m.world->robot(r).pose);
-  m.last = m.host->step();
-  for (const auto& f : m.last.failures()) {
-    if (m.first_failures.size() < 20) m.first_failures.push_back(f);
-    ++m.failures;
-  }
+  for (int r : m.opponents) m.opponents_at_sensing.push_back(sensed[static_cast<std::size_t>(r)]);
+  // Both teams sense the same world and command their robots; then one physics step.
+  m.own.last = m.own.host->run_cycle();
+  if (m.second) m.second->last = m.second->host->run_cycle();
+  m.world->step_cycle();
+  m.count_failures(m.own.last);
+  if (m.second) m.count_failures(m.second->last);
   m.referee->observe();
   m.new_events = m.referee->take_new_events();
-  m.observe_players(sensed);
+  m.observe_players(m.own, sensed);
+  if (m.second) m.observe_players(*m.second, sensed);
   return !m.referee->finished();
 }
 
-void Match::Impl::observe_players(const std::vector<model::Pose2D>& sensed) {
-  views.resize(kTeamSize);
+void Match::Impl::count_failures(const sim::HostCycle& cycle) {
+  for (const auto& f : cycle.failures()) {
+    if (first_failures.size() < 20) first_failures.push_back(f);
+    ++failures;
+  }
+}
+
+void Match::Impl::observe_players(FreiburgTeam& team,
+                                  const std::vector<model::Pose2D>& sensed) const {
+  team.views.resize(kTeamSize);
   for (int i = 0; i < kTeamSize; ++i) {
-    PlayerView& v = views[static_cast<std::size_t>(i)];
-    const Blackboard& board = host->player({0, static_cast<model::PlayerId>(i + 1)}).blackboard();
+    PlayerView& v = team.views[static_cast<std::size_t>(i)];
+    const Blackboard& board =
+        team.host->player({team.team, static_cast<model::PlayerId>(i + 1)}).blackboard();
     v.number = i + 1;
-    v.truth = sensed[static_cast<std::size_t>(i)];
+    v.truth = sensed[static_cast<std::size_t>(team.first_robot + i)];
+    // The world model is in the team's frame; the view is in the world's, beside the truth.
     const auto& wm = board.get<model::WorldModel>();
-    v.believed = wm.self.pose();
+    v.believed = team.frame.to_world(wm.self.pose());
     v.localized = wm.localized;
     v.ball.reset();
-    if (wm.ball) v.ball = wm.ball->track.position();
+    if (wm.ball) v.ball = team.frame.to_world(Eigen::Vector2d(wm.ball->track.position()));
     const auto& role = board.get<model::RoleState>();
     v.role = std::string(model::to_string(role.role));
     v.utility = role.utility;
@@ -249,7 +317,7 @@ double Match::time() const {
   return impl_->world->time();
 }
 std::uint64_t Match::cycle() const {
-  return impl_->host->cycles();
+  return impl_->own.host->cycles();
 }
 sim::Score Match::score() const {
   return impl_->referee->score();
@@ -258,10 +326,14 @@ int Match::half() const {
   return impl_->referee->half();
 }
 const sim::HostCycle& Match::last_cycle() const {
-  return impl_->last;
+  return impl_->own.last;
 }
 const std::vector<PlayerView>& Match::players() const {
-  return impl_->views;
+  return impl_->own.views;
+}
+const std::vector<PlayerView>& Match::opponent_players() const {
+  static const std::vector<PlayerView> none;
+  return impl_->second ? impl_->second->views : none;
 }
 Eigen::Vector2d Match::true_ball() const {
   return impl_->ball_at_sensing;
@@ -286,21 +358,21 @@ const MatchOptions& Match::options() const {
 }
 
 std::optional<Eigen::Vector2d> Match::global_ball() const {
-  const auto& board = impl_->host->player({0, model::kGlobalIntegrator}).blackboard();
+  const auto& board = impl_->own.host->player({0, model::kGlobalIntegrator}).blackboard();
   const auto& global = board.get<model::GlobalModel>();
   if (!global.ball) return std::nullopt;
   return global.ball->position();
 }
 
 BallFilterCounts Match::ball_filter() const {
-  const auto& board = impl_->host->player({0, model::kGlobalIntegrator}).blackboard();
+  const auto& board = impl_->own.host->player({0, model::kGlobalIntegrator}).blackboard();
   const auto& status = board.get<global_integration::GlobalIntegrationStatus>();
   return {static_cast<std::uint64_t>(status.ball.sightings),
           static_cast<std::uint64_t>(status.ball.rejected)};
 }
 
 std::vector<ComponentTiming> Match::timings(int number) const {
-  return impl_->host->player({0, static_cast<model::PlayerId>(number)}).timings();
+  return impl_->own.host->player({0, static_cast<model::PlayerId>(number)}).timings();
 }
 
 }  // namespace csf::match

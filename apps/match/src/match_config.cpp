@@ -22,7 +22,7 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
         }
         if (auto v = r.number(root, "seconds", "", 0.1, 86400)) o.half_seconds = *v;
         if (auto v = r.integer(root, "halves", "", 1, 10)) o.halves = static_cast<int>(*v);
-        const std::vector<std::string> opponents{"rushers", "none"};
+        const std::vector<std::string> opponents{"rushers", "freiburg", "none"};
         if (auto v = r.choice(root, "opponent", "", opponents)) o.opponent = opponents[*v];
         const std::vector<std::string> fields{"2001", "2002"};
         if (auto v = r.choice(root, "field", "", fields)) o.field = fields[*v];

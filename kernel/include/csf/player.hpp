@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "csf/blackboard.hpp"
+#include "csf/cycle_stages.hpp"
 #include "csf/export.hpp"
 #include "csf/registry.hpp"
 
@@ -46,6 +47,7 @@ struct ComponentTiming {
   std::string component;  // instance name
   std::uint64_t runs = 0;
   std::int64_t total_ns = 0;
+  CycleStage stage = CycleStage::strategy;  // csf::cycle_stages() of the player's components
   double mean_us() const { return runs ? static_cast<double>(total_ns) / 1e3 / runs : 0.0; }
 };
 
@@ -78,7 +80,7 @@ class CSF_API Player {
   std::vector<std::string> skill_names() const;
   const std::string& active_skill() const;
   std::uint64_t cycles_run() const { return cycle_; }
-  /// Per component (schedule order) and then per skill instance: runs and time so far.
+  /// Per component (schedule order) and then per skill instance: runs, time so far and stage.
   std::vector<ComponentTiming> timings() const;
 
  private:

@@ -3,7 +3,9 @@
 // active teammate the fields need (the supporter backs it) is the one whose latest announcement
 // in the team inbox says active. While communication is down (csf.strategy.Fallback) the poses
 // are clamped into the player's competence area (or, while it is still outside, replaced by the
-// nearest point inside), so the utilities rate where it may go.
+// nearest point inside), so the utilities rate where it may go. With `watch`, changed field files
+// are read again between cycles (as ActionSelection does for networks); a version that does not
+// parse or is invalid is reported once and the running fields stay.
 #include <fmt/format.h>
 
 #include <csf/config.hpp>
@@ -11,11 +13,14 @@
 #include <csf/fields/preferred_pose.hpp>
 #include <csf/fields/role_fields.hpp>
 #include <csf/fields/situation.hpp>
+#include <csf/file_watch.hpp>
+#include <csf/log.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/parameter_binding.hpp>
 #include <csf/plugin.hpp>
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <vector>
@@ -92,6 +97,8 @@ class RoleUtilities final : public csf::Component {
     bindings().declare(spec, Settings{});
     spec.parameter(csf::ParameterSpec::string("fields", CSF_FIELDS_DEFINITIONS_DIR,
                                               "directory of active/strategic/support.toml"));
+    spec.parameter(csf::ParameterSpec::boolean(
+        "watch", false, "read the field files again when they change (between cycles)"));
     return spec.requires_<csf::model::WorldModel>()
         .requires_<csf::model::TeamInbox>()
         .requires_<csf::strategy::Fallback>()
@@ -101,16 +108,18 @@ class RoleUtilities final : public csf::Component {
   void configure(const csf::Parameters& p) override {
     bindings().read(p, settings_);
     bindings().validate("RoleUtilities", [&] { settings_.utility.validate(); });
-    auto loaded = csf::fields::load_role_fields(p.string("fields"));
+    dir_ = p.string("fields");
+    if (p.boolean("watch")) watch_.emplace(field_files(dir_));
+    auto loaded = csf::fields::load_role_fields(dir_);
     if (!loaded.ok()) {
-      std::string message = "RoleUtilities: the role fields cannot be read:";
-      for (const auto& problem : loaded.problems) message += "\n" + csf::format_problem(problem);
-      throw csf::Error(csf::ErrorCode::config_invalid, message);
+      throw csf::Error(csf::ErrorCode::config_invalid,
+                       "RoleUtilities: the role fields cannot be read:" + describe(loaded));
     }
     fields_ = std::move(*loaded.fields);
   }
 
   void tick(csf::Context& context) override {
+    if (watch_ && watch_->changed()) reload();
     const auto& world = context.read<csf::model::WorldModel>();
     const auto& fallback = context.read<csf::strategy::Fallback>();
     const auto self = settings_.player != 0 ? static_cast<csf::model::PlayerId>(settings_.player)
@@ -161,6 +170,32 @@ class RoleUtilities final : public csf::Component {
   }
 
  private:
+  // The files load_role_fields() reads: what `watch` polls.
+  static std::vector<std::filesystem::path> field_files(const std::filesystem::path& dir) {
+    return {dir / "active.toml", dir / "strategic.toml", dir / "support.toml"};
+  }
+
+  static std::string describe(const csf::fields::LoadedRoleFields& loaded) {
+    std::string out;
+    for (const auto& problem : loaded.problems) out += "\n" + csf::format_problem(problem);
+    return out;
+  }
+
+  // All three files or none: a half-applied edit could pair a new active field with an old
+  // support field that was written against the other.
+  void reload() {
+    watch_->rearm();  // report a broken version once, not every cycle
+    auto loaded = csf::fields::load_role_fields(dir_);
+    if (!loaded.ok()) {
+      csf::log::get().error(
+          "RoleUtilities: the fields in {} cannot be read; the running fields stay:{}",
+          dir_.string(), describe(loaded));
+      return;
+    }
+    fields_ = std::move(*loaded.fields);
+    csf::log::get().info("RoleUtilities: reloaded the fields in {}", dir_.string());
+  }
+
   // The index into world.teammates of the teammate that last announced the active role.
   std::optional<std::size_t> active_teammate(const csf::model::WorldModel& world) const {
     for (std::size_t i = 0; i < world.teammates.size(); ++i) {
@@ -171,6 +206,8 @@ class RoleUtilities final : public csf::Component {
   }
 
   Settings settings_;
+  std::filesystem::path dir_;
+  std::optional<csf::FileWatch> watch_;  // set with `watch`
   csf::fields::RoleFields fields_;
   std::map<csf::model::PlayerId, Role> roles_;  // each teammate's latest announced role
 };

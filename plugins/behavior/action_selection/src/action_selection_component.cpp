@@ -10,6 +10,7 @@
 #include <csf/dsl/compiler.hpp>
 #include <csf/error.hpp>
 #include <csf/features.hpp>
+#include <csf/file_watch.hpp>
 #include <csf/log.hpp>
 #include <csf/model/behavior.hpp>
 #include <csf/model/motion.hpp>
@@ -80,7 +81,7 @@ class ActionSelection final : public csf::Component {
                        fmt::format("ActionSelection: network {} does not compile:\n{}",
                                    file_.string(), ::describe(result.diagnostics)));
     }
-    remember_files(result);
+    if (watch_) files_.watch(files_of(result));
     auto resolver = [this](const csf::FeatureRegistry& known) {
       return [this, &known](const std::string& name) -> std::optional<csf::dsl::ValueSource> {
         if (known.find(name) == nullptr) return std::nullopt;
@@ -94,7 +95,7 @@ class ActionSelection final : public csf::Component {
 
   void tick(csf::Context& context) override {
     inputs_ = &context.read<csf::model::BehaviorInputs>();
-    if (watch_ && files_changed()) reload();
+    if (watch_ && files_.changed()) reload();
     const csf::dsl::Selection& s = selection_->decide();
     auto& state = context.write<csf::model::ActionState>();
     auto& skill = context.write<csf::model::SkillSelection>();
@@ -127,29 +128,19 @@ class ActionSelection final : public csf::Component {
     return *v;
   }
 
-  void remember_files(const csf::dsl::CompileResult& result) {
-    files_.clear();
+  // The network file and every file it includes: what `watch` polls.
+  std::vector<fs::path> files_of(const csf::dsl::CompileResult& result) const {
     std::vector<fs::path> paths{file_};
     for (const auto& f : result.files) {
       if (f.source) paths.emplace_back(f.source->name());
     }
-    for (const auto& path : paths) {
-      std::error_code ec;
-      files_.push_back({path, fs::last_write_time(path, ec)});
-    }
-  }
-
-  bool files_changed() const {
-    for (const auto& [path, time] : files_) {
-      std::error_code ec;
-      if (fs::last_write_time(path, ec) != time) return true;
-    }
-    return false;
+    return paths;
   }
 
   void reload() {
+    files_.rearm();  // report a broken version once, not every cycle
     csf::dsl::CompileResult result = csf::dsl::compile_file(file_);
-    remember_files(result);  // report a broken file once, not every cycle
+    if (auto paths = files_of(result); paths != files_.files()) files_.watch(std::move(paths));
     if (!result.ok() || !result.network) {
       csf::log::get().error("ActionSelection: {} does not compile; the running network stays:\n{}",
                             file_.string(), ::describe(result.diagnostics));
@@ -173,7 +164,7 @@ class ActionSelection final : public csf::Component {
 
   fs::path file_;
   bool watch_ = false;
-  std::vector<std::pair<fs::path, fs::file_time_type>> files_;
+  csf::FileWatch files_;
   std::shared_ptr<const csf::dsl::Network> network_;
   std::optional<csf::dsl::ActionSelection> selection_;
   const csf::model::BehaviorInputs* inputs_ = nullptr;

@@ -15,6 +15,7 @@
 #include <csf/model/behavior.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/testing/harness.hpp>
+#include <csf/testing/log_capture.hpp>
 
 namespace {
 
@@ -134,13 +135,17 @@ TEST_F(WatchedNetwork, ABrokenEditIsReportedAndTheOldNetworkKeepsRunning) {
   BehaviorInputs in = neutral();
   in.set("ball_seen", 1.0);
   EXPECT_EQ(selected(h, in), "Get");
+  csf::testing::LogCapture log;
   write_text("network w {\n  module Get { skill: GetBall; pre: ; }\n");
   EXPECT_EQ(selected(h, in), "Get");
+  EXPECT_EQ(selected(h, in), "Get");
   EXPECT_EQ(h.get<ActionState>().networks, 1u);
+  EXPECT_EQ(log.count("does not compile; the running network stays"), 1u) << log.text();
   // Changed module params need new skill instances: refused too.
   write("ball_seen", " params { turn_speed = 1.0 rad/s; }");
   EXPECT_EQ(selected(h, in), "Get");
   EXPECT_EQ(h.get<ActionState>().networks, 1u);
+  EXPECT_EQ(log.count("changes the modules or their params"), 1u) << log.text();
 }
 
 TEST_F(WatchedNetwork, WithoutWatchAnEditChangesNothing) {

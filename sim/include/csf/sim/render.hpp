@@ -113,6 +113,12 @@ void render_trace_png(const Scene& scene, const std::vector<Snapshot>& run,
                       const std::filesystem::path& file, const RenderOptions& options = {});
 void render_trace_svg(const Scene& scene, const std::vector<Snapshot>& run,
                       const std::filesystem::path& file, const RenderOptions& options = {});
+/// As above, with layers drawn over the faded field and under every path: what the paths are
+/// compared with (an estimate of the ball, other robots' faint traces). A wrong heatmap size is
+/// csf::Error(config_invalid), before the file is created.
+void render_trace_png(const Scene& scene, const std::vector<Snapshot>& run,
+                      const std::vector<Layer>& underlays, const std::filesystem::path& file,
+                      const RenderOptions& options = {});
 
 /// The shade of robot `robot`'s trace: the first robot of a team (in Scene::robots order) gets
 /// the team colour itself, its team mates other shades of it (darker, lighter, a little bluer or

@@ -31,6 +31,17 @@
 // k's physics step; a message sent in cycle k arrives in the first cycle at or after its arrival
 // time (never in cycle k itself).
 //
+// Two teams in one world: each has its own host (and its own transport: a team's messages are
+// its own), and the caller runs one cycle as host_a.run_cycle(), host_b.run_cycle() (steps 1–5:
+// both teams sense the same world and command their robots), then world.step_cycle() once.
+//
+// Field frame: a host gives its players the world in a FieldFrame (csf/sim/field_frame.hpp): the
+// world's own (default, the own team's, defending −x) or mirrored (the second team's, defending
+// +x, whose stack still assumes its own goal at −x). Each robot player's sensors go through a
+// FramedSensorSource in that frame; commands and applied commands are in the robot frame and
+// need nothing. Whatever the caller gives a player in field coordinates (e.g. a localization
+// start pose) it converts with frame().to_player().
+//
 // Inputs: a player's setup gets "csf.model.TeamInbox" (every player), "csf.sim.SimulatedRobot"
 // and "csf.model.AppliedCommand" (robot players) added to PlayerSetup::inputs when one of its
 // components or skills requires it and none provides it (and it is not listed yet), so a
@@ -59,6 +70,8 @@
 #include <csf/registry.hpp>
 #include <csf/time.hpp>
 #include <csf/transport.hpp>
+
+#include "csf/sim/field_frame.hpp"
 
 namespace csf::sim {
 
@@ -90,8 +103,9 @@ class TeamHost {
   /// The name under which the host reports its own failures in a player's CycleReport.
   static constexpr const char* kHostComponent = "<host>";
 
+  /// `frame`: the field frame the players sense in (see the header comment).
   TeamHost(World& world, SensorSuite& sensors, TeamTransport& transport,
-           const ComponentRegistry& registry);
+           const ComponentRegistry& registry, FieldFrame frame = FieldFrame::world());
   ~TeamHost();
   TeamHost(const TeamHost&) = delete;
   TeamHost& operator=(const TeamHost&) = delete;
@@ -107,6 +121,9 @@ class TeamHost {
   /// One control cycle (see the header comment for the order). Never throws for a failing
   /// component; throws only if the world itself cannot step.
   HostCycle step();
+  /// Steps 1–5 of a cycle, without the physics: for several hosts sharing one world, whose
+  /// caller steps the world once after every host ran (World::step_cycle). Counts as a cycle.
+  HostCycle run_cycle();
 
   /// The world's time: where the next step() runs.
   TimePoint now() const;
@@ -114,6 +131,8 @@ class TeamHost {
   Duration period() const;
   std::uint64_t cycles() const { return cycle_; }
   std::size_t player_count() const { return players_.size(); }
+  /// The field frame of this host's players.
+  FieldFrame frame() const { return frame_; }
   /// The player at an address; throws csf::Error(config_invalid) if there is none.
   Player& player(Address address);
 
@@ -127,6 +146,7 @@ class TeamHost {
   SensorSuite* sensors_;
   TeamTransport* transport_;
   const ComponentRegistry* registry_;
+  FieldFrame frame_;
   std::vector<std::unique_ptr<Hosted>> players_;  // stable addresses: handlers point into them
   std::uint64_t cycle_ = 0;
 };

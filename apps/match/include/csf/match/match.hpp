@@ -2,7 +2,8 @@
 // A simulated match (docs/match.md): CS Freiburg — goalkeeper and three field players, each
 // running the whole stack as plugins (simulated sensors, localization, world model, role
 // negotiation, path sharing, the behavior network and its skills), plus the off-field global
-// sensor integration — against an opponent team, refereed, as fast as the CPU allows. The
+// sensor integration — against an opponent team (scripted rushers, or a second CS Freiburg team
+// that plays in a mirrored field frame), refereed, as fast as the CPU allows. The
 // caller drives it one control cycle at a time and may log every cycle (csf/match/match_log.hpp).
 //
 //   csf::match::Match match(options);
@@ -23,19 +24,21 @@ struct MatchOptions {
   std::uint64_t seed = 1;
   double half_seconds = 600.0;  // "a game lasts 2×10 minutes" (paper, section I)
   int halves = 2;
-  std::string opponent = "rushers";  // rushers | none (an empty opponent half, for tests)
-  std::string field = "2001";        // 2001 (walls) | 2002 (poles)
+  // rushers | freiburg (the same stack, robots 4–7) | none (an empty opponent half, for tests)
+  std::string opponent = "rushers";
+  std::string field = "2001";                     // 2001 (walls) | 2002 (poles)
   std::string localization = "LineLocalization";  // or MonteCarloLocalization
   std::filesystem::path networks;  // directory with field_player.ebn and goalkeeper.ebn
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
-  bool watch = false;                              // recompile changed networks between cycles
+  bool watch = false;                              // reload changed networks, fields per cycle
   bool bump_defense = true;   // BumpShootDefense switched on (against fast opponents)
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
   /// Throws csf::Error(config_invalid) naming the option.
   void validate() const;
 };
 
-/// One own player's state after a cycle, for logs and reports.
+/// One CS Freiburg player's state after a cycle, for logs and reports. Poses and the ball are in
+/// the world's frame, whichever frame the player works in.
 struct PlayerView {
   int number = 0;          // shirt number, 1 = goalkeeper
   model::Pose2D truth;     // where the robot was when it sensed (before the physics step)
@@ -70,15 +73,19 @@ class Match {
   std::uint64_t cycle() const;
   sim::Score score() const;
   int half() const;
-  const sim::HostCycle& last_cycle() const;
-  const std::vector<PlayerView>& players() const;      // after the last step
+  const sim::HostCycle& last_cycle() const;        // the own team's
+  const std::vector<PlayerView>& players() const;  // after the last step
+  /// The second CS Freiburg team's players (opponent "freiburg"; empty otherwise), shirt
+  /// numbers 1–4, after the last step.
+  const std::vector<PlayerView>& opponent_players() const;
   std::optional<Eigen::Vector2d> global_ball() const;  // the global model's ball
   Eigen::Vector2d true_ball() const;                   // at sensing time
-  std::vector<model::Pose2D> true_opponents() const;
+  std::vector<model::Pose2D> true_opponents() const;   // at sensing time, world frame
   BallFilterCounts ball_filter() const;
   const std::vector<sim::RefereeEvent>& events() const;      // all so far
   const std::vector<sim::RefereeEvent>& new_events() const;  // of the last step
-  std::uint64_t failures() const;  // component failures so far (every player, every cycle)
+  std::uint64_t failures() const;  // component failures so far (every player of both CS
+                                   // Freiburg teams, every cycle)
   const std::vector<std::string>& first_failures() const;  // up to 20
   const MatchOptions& options() const;
   /// Where player `number`'s cycles spent their time so far (0: the global integration).

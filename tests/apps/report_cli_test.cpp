@@ -1,0 +1,83 @@
+// csf report LOG --plots DIR as a user runs it, on a hand-written log (no match is played).
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "apps/run_command.hpp"
+#include "match/synthetic_log.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using cli_test::run;
+
+class ReportCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("csf_report_cli_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    synthetic_log::write(dir_ / "match.log");
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  fs::path dir_;
+};
+
+TEST_F(ReportCli, PlotsAreWrittenAndListed) {
+  const fs::path plots = dir_ / "new" / "plots";
+  auto r = run(fmt::format("report {} --plots {}", (dir_ / "match.log").string(), plots.string()));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("Table I"), std::string::npos) << r.out;
+  for (const char* name : {"traces_h1_0000s.png", "roles.png", "skills.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(plots / name)) << name;
+    EXPECT_NE(r.out.find((plots / name).string()), std::string::npos) << r.out;
+  }
+  // JSON: one document, the files under "plots"; windows of a second give three traces.
+  r = run(fmt::format("report {} --format json --plots {} --trace-seconds 1",
+                      (dir_ / "match.log").string(), (dir_ / "j").string()),
+          false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("plots").size(), 5u) << r.out;
+  EXPECT_EQ(j["plots"][2].get<std::string>(), (dir_ / "j" / "traces_h1_0002s.png").string());
+}
+
+TEST_F(ReportCli, PlotErrorsAreClear) {
+  std::ofstream(dir_ / "file") << "x\n";
+  auto r = run(fmt::format("report {} --plots {}", (dir_ / "match.log").string(),
+                           (dir_ / "file" / "plots").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot create the plot directory"), std::string::npos) << r.out;
+
+  synthetic_log::write(dir_ / "empty.log", 0);
+  r = run(
+      fmt::format("report {} --plots {}", (dir_ / "empty.log").string(), (dir_ / "p").string()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("no cycles"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
+
+  // A cycle without its players: the report says so (exit 1) rather than crashing.
+  {
+    std::ofstream out(dir_ / "broken.log");
+    out << synthetic_log::header().dump() << '\n';
+    auto c = synthetic_log::cycle(0);
+    c.erase("players");
+    out << c.dump() << '\n';
+  }
+  r = run(fmt::format("report {}", (dir_ / "broken.log").string()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("broken.log"), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} --plots {} --trace-seconds -3", (dir_ / "match.log").string(),
+                      (dir_ / "p").string()));
+  EXPECT_NE(r.status, 0) << r.out;
+}
+
+}  // namespace
