@@ -1,6 +1,7 @@
 #include "csf/planning/polyline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace csf::planning {
@@ -71,6 +72,18 @@ Polyline remaining(const Polyline& path, const Eigen::Vector2d& p) {
   const Closest c = closest(path, p);
   rest.insert(rest.end(), path.begin() + static_cast<std::ptrdiff_t>(c.segment) + 1, path.end());
   return rest;
+}
+
+Polyline thinned(const Polyline& path, std::size_t most) {
+  if (path.size() <= most) return path;
+  if (most < 2) most = 2;
+  Polyline out;
+  out.reserve(most);
+  const double stride = static_cast<double>(path.size() - 1) / static_cast<double>(most - 1);
+  for (std::size_t i = 0; i < most; ++i) {
+    out.push_back(path[static_cast<std::size_t>(std::lround(stride * static_cast<double>(i)))]);
+  }
+  return out;
 }
 
 }  // namespace csf::planning

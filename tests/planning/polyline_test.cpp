@@ -36,5 +36,21 @@ TEST(Polyline, RemainingStartsAtThePointAndDropsPassedWaypoints) {
   EXPECT_EQ(remaining(kL, {1.0, 0.0}).size(), 3u);
 }
 
+TEST(Polyline, ThinnedKeepsBothEndsAndAtMostTheLimit) {
+  Polyline dense;
+  for (int i = 0; i <= 104; ++i) dense.push_back({0.05 * i, 0.0});  // 105 points, 5.2 m
+  const Polyline thin = thinned(dense, 64);
+  ASSERT_EQ(thin.size(), 64u);
+  EXPECT_TRUE(thin.front().isApprox(dense.front()));
+  EXPECT_TRUE(thin.back().isApprox(dense.back()));
+  for (std::size_t i = 1; i < thin.size(); ++i) {
+    const double step = thin[i].x() - thin[i - 1].x();
+    EXPECT_GT(step, 0.05 - 1e-9) << i;  // in order, none twice
+    EXPECT_LT(step, 0.10 + 1e-9) << i;  // evenly spread
+  }
+  EXPECT_DOUBLE_EQ(length(thin), length(dense));  // on a straight line nothing is cut
+  EXPECT_EQ(thinned(kL, 64), kL);                 // short enough: unchanged
+}
+
 }  // namespace
 }  // namespace csf::planning

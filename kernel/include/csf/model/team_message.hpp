@@ -2,6 +2,7 @@
 // Messages between teammates and the global sensor integration. Every message carries team,
 // sender, sequence number and send time (stamped by the transport endpoint).
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -39,12 +40,18 @@ struct RoleAnnouncement {
   bool wants_change = false;
 };
 
+/// The most waypoints a path announcement may carry (a planner's path after simplification has
+/// a handful; a followed path densified for the controller can have a hundred).
+inline constexpr std::size_t kMaxPathWaypoints = 64;
+
 /// Prioritized path coordination (paper IV-C): where the sender is going. Sent every cycle
 /// while a path-following skill runs; a teammate that hears nothing for a while forgets it.
 struct PathAnnouncement {
-  Role role = Role::none;                  // decides the priority (active > strategic > support)
-  std::vector<Eigen::Vector2d> waypoints;  // field frame, m; the first is the sender's position
-  double speed = 0.0;                      // m/s it means to move along the path at
+  Role role = Role::none;  // decides the priority (active > strategic > support)
+  // Field frame, m; the first is the sender's position. At most kMaxPathWaypoints: a sender
+  // thins a longer path, a receiver refuses it.
+  std::vector<Eigen::Vector2d> waypoints;
+  double speed = 0.0;  // m/s it means to move along the path at
 };
 
 /// A supporter waiting for a pass (WaitForPass, paper V-B): where it waits. Sent every cycle

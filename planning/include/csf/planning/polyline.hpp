@@ -2,6 +2,7 @@
 // Measures along a path given as a polyline of waypoints; shared by the follower, the
 // replanning policy and the coordination's timing.
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 namespace csf::planning {
@@ -23,5 +24,9 @@ double distance_to(const Polyline& path, const Eigen::Vector2d& p);
 
 /// The rest of the path seen from `p`: `p` itself, then every waypoint beyond the closest point.
 Polyline remaining(const Polyline& path, const Eigen::Vector2d& p);
+
+/// At most `most` of the waypoints (most ≥ 2), evenly spread by index, the first and the last
+/// kept: a densified path made short enough to send (csf::model::kMaxPathWaypoints).
+Polyline thinned(const Polyline& path, std::size_t most);
 
 }  // namespace csf::planning

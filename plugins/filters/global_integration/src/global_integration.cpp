@@ -149,6 +149,20 @@ class GlobalIntegration final : public csf::Component {
     return *it;
   }
 
+  // A ball predicted for seconds without a sighting runs on in a straight line; the walls stop
+  // the real one. Where the prediction leaves the field it is held at the field's edge, at rest
+  // (before, a lost ball was reported metres outside the field).
+  static void keep_on_field(csf::model::TrackState& state, double half_length, double half_width) {
+    const double x = std::clamp(state(0), -half_length, half_length);
+    const double y = std::clamp(state(1), -half_width, half_width);
+    if (x != state(0) || y != state(1)) {
+      state(0) = x;
+      state(1) = y;
+      state(3) = 0.0;
+      state(4) = 0.0;
+    }
+  }
+
   // The fused model predicted to `now`, leaving out tracks older than their timeouts.
   csf::model::GlobalModel estimate(csf::TimePoint now) const {
     csf::model::GlobalModel model;
@@ -163,6 +177,7 @@ class GlobalIntegration final : public csf::Component {
         b->state = k.state();
         b->covariance = k.covariance();
         b->stamp = now;
+        keep_on_field(b->state, bc.field_length / 2, bc.field_width / 2);
       }
       model.ball = *b;
     }

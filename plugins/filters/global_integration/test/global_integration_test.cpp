@@ -141,6 +141,33 @@ TEST(GlobalIntegration, TracksAndTheBallAreLeftOutAfterTheirTimeouts) {
   }
 }
 
+TEST(GlobalIntegration, ALostBallIsPredictedNoFurtherThanTheFieldsEdge) {
+  // The ball rolls towards the +x wall at 1.5 m/s, seen for 1 s, then never again: the
+  // prediction (kept for the 5 s track timeout) would carry it 6 m on, through the wall.
+  auto h = make();
+  const Pose2D p1{0.0, 0.0, 0.0};
+  double x_max = -1e9, last_speed = 1e9;
+  for (int cycle = 0; cycle < 45; ++cycle) {  // t = 0 .. 4.4 s
+    const auto t = h.clock().now();
+    const Eigen::Vector2d ball{1.0 + 0.15 * cycle, 0.8};
+    auto o = cycle <= 10 ? observations(p1, ball_sighting(p1, ball)) : observations(p1);
+    h.put(TeamInbox{{observation_message(1, static_cast<std::uint64_t>(cycle + 1), t, o)}});
+    h.tick();
+    const auto model = sent_model(h);
+    ASSERT_TRUE(model && model->ball) << cycle;
+    const auto& b = model->ball;
+    if (cycle == 10) {
+      EXPECT_GT(b->state(3), 1.0);  // the filter did pick up the motion
+    }
+    x_max = std::max(x_max, b->state(0));
+    last_speed = b->state(3);
+    EXPECT_NEAR(b->state(1), 0.8, 0.2) << cycle;
+  }
+  EXPECT_LE(x_max, 4.5 + 1e-9);       // half the default field length
+  EXPECT_GT(x_max, 4.4);              // it did run on up to the edge
+  EXPECT_DOUBLE_EQ(last_speed, 0.0);  // and rests there
+}
+
 TEST(GlobalIntegration, SendsOnlyEverySendPeriod) {
   for (const auto& [period, expected] : std::vector<std::pair<double, std::vector<int>>>{
            {0.1, {1, 1, 1, 1, 1, 1, 1}}, {0.3, {1, 0, 0, 1, 0, 0, 1}}}) {

@@ -82,7 +82,7 @@ class BumpShoot final : public csf::Skill {
     const double off_line = std::acos(std::clamp(to_ball.normalized().dot(hit), -1.0, 1.0));
     const bool lined_up = to_ball.norm() > 1e-6 && off_line <= align_;
     Eigen::Vector2d waypoint = ball;
-    if (!lined_up) waypoint = detour(self, staging_point(self, ball, hit), s.robots());
+    if (!lined_up) waypoint = detour(self, on_field(staging_point(self, ball, hit)), s.robots());
     MotionCommand command = drive_to(s.self, waypoint, lined_up);
     const double heading_off = std::acos(std::clamp(bp::unit(s.self.theta).dot(hit), -1.0, 1.0));
     if (lined_up && heading_off <= align_ &&
@@ -116,6 +116,16 @@ class BumpShoot final : public csf::Skill {
     const Eigen::Vector2d left{-hit.y(), hit.x()};
     const double side = left.dot(self - ball) >= 0.0 ? 1.0 : -1.0;
     return ball + side * kStageBack * left - 0.2 * hit;
+  }
+
+  // A staging point behind a ball at the goal line or a wall lies in the goal or behind the
+  // wall: the robot would drive into its own goal and stay there (seen in matches). Kept on the
+  // playing area, a body radius clear of its edges.
+  Eigen::Vector2d on_field(const Eigen::Vector2d& p) const {
+    const csf::sim::Rect area = field_.playing_area();
+    const double r = body_.radius();
+    return {std::clamp(p.x(), area.x_min + r, area.x_max - r),
+            std::clamp(p.y(), area.y_min + r, area.y_max - r)};
   }
 
   // Around the first robot on the way to `to`, on the side the way passes it.

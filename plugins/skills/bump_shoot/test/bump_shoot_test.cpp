@@ -108,6 +108,18 @@ TEST(BumpShootDefense, HitsTheBallAwayFromTheOwnGoal) {
   EXPECT_GT((loop.ball->position() - own_goal).norm(), (ball - own_goal).norm() + 1.0);
 }
 
+TEST(BumpShootDefense, ABallAtTheOwnGoalLineDoesNotDrawItIntoTheGoal) {
+  // Behind a ball lying at the goal line, on the way to clear it, the staging point is inside
+  // the goal. In matches a player drove there and stuck. It must stay on the playing area.
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  ClosedLoop loop{skill, {-3.2, 1.4, -2.6}, ScriptedBall({-4.35, 0.6})};
+  loop.run(60);
+  double x_min = 1e9;
+  for (const Pose2D& p : loop.poses) x_min = std::min(x_min, p.x);
+  RecordProperty("x_min", std::to_string(x_min));
+  EXPECT_GT(x_min, -4.5 + 0.25);  // its centre a body radius (0.31) clear, less the approach
+}
+
 TEST(BumpShootDefense, WithoutABallItStops) {
   for (const char* name : {"BumpShootOffense", "BumpShootDefense"}) {
     ComponentHarness skill(plugin().registry(), name);

@@ -45,18 +45,20 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
                                           const planning::PathPlanner& planner,
                                           const planning::Scene& scene) {
   const sim::Rect playing = field.playing_area();
-  std::optional<Eigen::Vector2d> best;
-  double best_distance = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::Vector2d> best_free, best_any;
+  double free_distance = std::numeric_limits<double>::infinity();
+  double any_distance = free_distance;
   for (const Eigen::Vector2d& p : outline(area, clearance)) {
     // The goal-line side leads off the field or into the goal: not a way out.
     if (!playing.contains(p)) continue;
     const double distance = (p - position).norm();
-    if (distance < best_distance && planner.point_free(scene, p)) {
-      best = p;
-      best_distance = distance;
+    if (distance < any_distance) best_any = p, any_distance = distance;
+    if (distance < free_distance && planner.point_free(scene, p)) {
+      best_free = p;
+      free_distance = distance;
     }
   }
-  return best;
+  return best_free ? best_free : best_any;
 }
 
 }  // namespace csf::skills::leave_penalty_area

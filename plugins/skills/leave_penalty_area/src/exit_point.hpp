@@ -16,7 +16,8 @@ std::optional<sim::End> penalty_area_at(const sim::Field& field, const Eigen::Ve
 
 /// The free point nearest to `position` whose distance from `area` is `clearance` (so a robot
 /// with that reach plus margin stands clearly outside it), with its centre on the playing area.
-/// None if every such point is taken.
+/// If every such point is taken by robots, the nearest of them all: the robot must leave even
+/// if it has to push (the 10-seconds rule). None only if no such point is on the playing area.
 std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Rect& area,
                                           double clearance, const Eigen::Vector2d& position,
                                           const planning::PathPlanner& planner,

@@ -3,7 +3,8 @@
 // as employed in the GoToBall skill". Whichever penalty area any part of the robot is in (own
 // or opponent, as the referee counts it), it heads for the nearest free point `margin` clear of
 // it on the field side, on a path from csf::skills::Navigator, announced through
-// csf.model.SkillOutbox. Outside every area it stands (docs/skills_approach.md).
+// csf.model.SkillOutbox. With no free way out (robots all round) it drives straight for the
+// nearest exit, slowly, pushing through. Outside every area it stands (docs/skills_approach.md).
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
@@ -69,7 +70,7 @@ class LeavePenaltyArea final : public csf::Skill {
         exit_end_ = end;
       }
     }
-    if (!exit_) return;  // outside every area, or every way out taken: stand
+    if (!exit_) return;  // outside every area: stand
 
     csf::skills::NavigationRequest request;
     request.field = &field_;
@@ -78,6 +79,7 @@ class LeavePenaltyArea final : public csf::Skill {
     request.role = context.read<csf::model::RoleState>().role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
+    request.push_when_blocked = true;  // boxed in by robots: push out rather than break the rule
     const auto step = navigator_->step(request);
     command = step.command;
     if (auto message = csf::skills::announcement_message(step)) {

@@ -117,6 +117,20 @@ TEST(LeavePenaltyArea, GoesAroundOpponentsBlockingTheWayOut) {
   EXPECT_GT(run.closest_opponent, 2 * kRobotRadius);
 }
 
+TEST(LeavePenaltyArea, BoxedInItPushesOutInsteadOfStanding) {
+  // Eight opponents in a ring 0.75 m round the robot, their circles overlapping: no collision-free
+  // path exists, and standing would break the 10-seconds rule. It drives straight for the
+  // nearest exit (forwards) and, in this kinematic loop without contacts, leaves the area.
+  std::vector<Pose2D> ring;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * kPi / 4;
+    ring.push_back({-4.0 + 0.75 * std::cos(a), 0.75 * std::sin(a), 0.0});
+  }
+  const Leave run = leave({-4.0, 0.0, 0.0}, End::own, ring, 80);
+  expect_left(run, End::own, 6.0);
+  EXPECT_GT(run.pose.x, -3.5);  // the nearest way out: forwards
+}
+
 TEST(LeavePenaltyArea, LeavesOnThe2002FieldToo) {
   const Leave run = leave({-4.1, 1.0, 0.0}, End::own, {}, 60, {{"field", "2002"}}, "2002");
   expect_left(run, End::own, 3.0);

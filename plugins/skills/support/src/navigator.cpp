@@ -19,6 +19,7 @@ namespace {
 constexpr double kGoalSearchStep = 0.05;  // m, back from an occupied target towards the robot
 constexpr double kEscapeStep = 0.4;       // m, the length of the way out of a too-close start
 constexpr double kEscapeScale = 0.5;      // of the speed limit, on the way out
+constexpr double kPushScale = 0.6;        // of the speed limit, pushing through without a path
 
 // The closest point of a block to `p`.
 Eigen::Vector2d closest_point(const planning::Block& b, const Eigen::Vector2d& p) {
@@ -135,6 +136,11 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
     out.command = follower_.step(pose, escape_path(scene, start), kEscapeScale);
     return out;
   }
+  if (path.empty() && request.push_when_blocked &&
+      (start - request.target).norm() > config_.follower.goal_tolerance) {
+    out.command = follower_.step(pose, {start, request.target}, kPushScale);
+    return out;
+  }
   out.command = follower_.step(pose, path, out.advice.speed_scale);
   out.arrived = follower_.arrived() ||
                 (path.empty() && (start - out.goal).norm() < config_.follower.goal_tolerance);
@@ -152,7 +158,7 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
   // nothing, and its teammates soon plan around it as an ordinary obstacle.
   if (!follower_.arrived() && planning::length(own.waypoints) > config_.follower.goal_tolerance) {
     out.announcement.role = request.role;
-    out.announcement.waypoints = own.waypoints;
+    out.announcement.waypoints = planning::thinned(own.waypoints, model::kMaxPathWaypoints);
     out.announcement.speed = speed * out.advice.speed_scale;
   }
   return out;

@@ -15,8 +15,8 @@
 namespace csf::strategy {
 
 struct PathSharingConfig {
-  double stale_after = 0.35;     // s: older announcements are forgotten (3 lost cycles)
-  int max_waypoints = 64;        // more is not a path a planner produced
+  double stale_after = 0.35;  // s: older announcements are forgotten (3 lost cycles)
+  int max_waypoints = static_cast<int>(model::kMaxPathWaypoints);  // senders thin longer paths
   double max_speed = 5.0;        // m/s: faster is not a robot of this league
   double max_coordinate = 20.0;  // m from the field centre
   /// Throws csf::Error(parameter_range) naming the member.

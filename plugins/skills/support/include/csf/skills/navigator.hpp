@@ -49,6 +49,10 @@ struct NavigationRequest {
   // The skill's own obstacles, added to the scene (GoToBall: the ball, so that the path to the
   // spot behind it goes around it).
   std::vector<planning::Disc> extra_obstacles;
+  // No collision-free path (robots all round, the goal boxed in): drive straight at the goal,
+  // slowly, pushing through, instead of standing. For LeavePenaltyArea, where standing breaks
+  // the 10-seconds rule.
+  bool push_when_blocked = false;
 };
 
 struct NavigationStep {
