@@ -34,6 +34,7 @@ constexpr double kStageBack = 0.6;    // m
 constexpr double kBallBerth = 0.5;    // m, robot centre to ball centre
 constexpr double kRobotBerth = 0.15;  // m between the robots' circles on a detour
 constexpr double kTurnGain = 4.0;     // 1/s: a racing turn
+constexpr double kAreaGap = 0.3;      // m between the body's circle and the own penalty area
 
 enum class Play { offense, defense };
 
@@ -82,6 +83,11 @@ class BumpShoot final : public csf::Skill {
     const double off_line = std::acos(std::clamp(to_ball.normalized().dot(hit), -1.0, 1.0));
     const bool lined_up = to_ball.norm() > 1e-6 && off_line <= align_;
     Eigen::Vector2d waypoint = ball;
+    if constexpr (play == Play::defense) {
+      if (field_.penalty_area(csf::sim::End::own).contains(ball)) {
+        return drive_to(s.self, detour(self, guard_point(ball), s.robots()), false);
+      }
+    }
     if (!lined_up) waypoint = detour(self, on_field(staging_point(self, ball, hit)), s.robots());
     MotionCommand command = drive_to(s.self, waypoint, lined_up);
     const double heading_off = std::acos(std::clamp(bp::unit(s.self.theta).dot(hit), -1.0, 1.0));
@@ -126,6 +132,16 @@ class BumpShoot final : public csf::Skill {
     const double r = body_.radius();
     return {std::clamp(p.x(), area.x_min + r, area.x_max - r),
             std::clamp(p.y(), area.y_min + r, area.y_max - r)};
+  }
+
+  // Behind a ball in the own penalty area the staging point is in the area too, often behind
+  // the keeper's line: there a player boxed itself in between keeper, goal and opponents and
+  // broke the 10-seconds rule (match logs). The area is the keeper's: the defender waits just
+  // in front of it, level with the ball, in the way of a ball pushed out, and hits the ball
+  // once it has left the area.
+  Eigen::Vector2d guard_point(const Eigen::Vector2d& ball) const {
+    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
+    return {a.x_max + body_.radius() + kAreaGap, std::clamp(ball.y(), a.y_min, a.y_max)};
   }
 
   // Around the first robot on the way to `to`, on the side the way passes it.

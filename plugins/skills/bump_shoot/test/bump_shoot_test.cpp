@@ -11,6 +11,7 @@
 
 #include <csf/error.hpp>
 #include <csf/fields/geometry_sight.hpp>
+#include <csf/sim/field.hpp>
 #include <csf/skills/ball_play/situation.hpp>
 #include <csf/skills/ball_play/test/closed_loop.hpp>
 #include <csf/testing/harness.hpp>
@@ -118,6 +119,21 @@ TEST(BumpShootDefense, ABallAtTheOwnGoalLineDoesNotDrawItIntoTheGoal) {
   for (const Pose2D& p : loop.poses) x_min = std::min(x_min, p.x);
   RecordProperty("x_min", std::to_string(x_min));
   EXPECT_GT(x_min, -4.5 + 0.25);  // its centre a body radius (0.31) clear, less the approach
+}
+
+TEST(BumpShootDefense, ABallInTheOwnPenaltyAreaIsLeftToTheKeeper) {
+  // The defender waits outside the area (x = -3.5 + 0.31 + 0.3), level with the ball,
+  // instead of boxing itself in between keeper, goal and opponents for 10 s.
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  ClosedLoop loop{skill, {-2.4, 1.0, 3.0}, ScriptedBall({-4.0, 0.3})};
+  loop.run(80);
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(csf::sim::End::own);
+  for (const Pose2D& p : loop.poses) {
+    EXPECT_FALSE(area.contains(p.position(), 0.31)) << p.x << ", " << p.y;  // no part in it
+  }
+  EXPECT_NEAR(loop.pose.x, -2.89, 0.1);
+  EXPECT_NEAR(loop.pose.y, 0.3, 0.3);
+  EXPECT_LT(loop.ball->velocity().norm(), 1e-9);  // never touched
 }
 
 TEST(BumpShootDefense, WithoutABallItStops) {

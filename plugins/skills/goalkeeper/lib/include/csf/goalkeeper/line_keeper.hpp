@@ -46,8 +46,11 @@ struct LineKeeperConfig {
   // the slower the farther off it, so that turning back to the line from a sweep or the corner
   // hardly moves it off the line.
   double drive_angle = 0.35;
-  double arrive_tolerance = 0.03;   // m: closer than this to the target y it has arrived ...
-  double leave_tolerance = 0.10;    // m: ... and farther than this it drives again
+  // m: closer than this to the target y it has arrived ... and farther than leave_tolerance it
+  // drives again. A tenth of the body's 0.45 m at most: with 0.10 a keeper stood still while
+  // a ball pushed at it 9 cm off its aim hit its edge and slid past into the goal (match logs).
+  double arrive_tolerance = 0.02;
+  double leave_tolerance = 0.04;
   double heading_tolerance = 0.05;  // rad: a tactic's heading counts as reached ...
   double settled_speed = 0.05;      // m/s: ... once the keeper drives slower than this ...
   double settled_turn_rate = 0.2;   // rad/s: ... and turns slower than this
