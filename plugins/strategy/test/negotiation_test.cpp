@@ -139,8 +139,9 @@ TEST(RoleNegotiator, ForgetsStaleAnnouncementsAndIgnoresOlderOnesArrivingLate) {
   r = n.round(2, false, u(0.8, 0.7, 0.1), csf::TimePoint(300ms));
   EXPECT_EQ(r.teammates, 1u);
   EXPECT_EQ(n.role(), Role::strategic);
-  // 0.5 s after its arrival 3 is forgotten, and 2 plays alone: its best role is active.
-  r = n.round(2, false, u(0.8, 0.7, 0.1), csf::TimePoint(700ms));
+  // 0.5 s after its arrival 3 is forgotten, and 2 plays alone: its best role is active (by
+  // more than the hysteresis on its current one).
+  r = n.round(2, false, u(0.9, 0.6, 0.1), csf::TimePoint(700ms));
   EXPECT_EQ(r.teammates, 0u);
   EXPECT_EQ(n.role(), Role::active);
   EXPECT_EQ(n.since(), csf::TimePoint(700ms));

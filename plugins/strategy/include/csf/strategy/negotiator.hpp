@@ -13,7 +13,10 @@
 namespace csf::strategy {
 
 struct NegotiationConfig {
-  double hysteresis = 0.1;   // utility added to a player's current role (≈ 10 % of the range)
+  // Utility added to a player's current role. 0.15: in 2 × 150 s matches against the rushers
+  // (seeds 1–4) roles are then kept 5–8 s (active) and 6–8 s (strategic), as in the paper's
+  // Table I (5.4, 5.7 s); 0.1 kept them 2.9 and 4.2 s, 0.25 more than 20 s.
+  double hysteresis = 0.15;
   double stale_after = 0.5;  // s: an announcement older than this is ignored (5 lost cycles)
   /// Throws csf::Error(parameter_range) naming the member.
   void validate() const;
