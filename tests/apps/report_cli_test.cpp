@@ -80,4 +80,38 @@ TEST_F(ReportCli, PlotErrorsAreClear) {
   EXPECT_NE(r.status, 0) << r.out;
 }
 
+// A log of a match against a second CS Freiburg team: its figures under "opponent", the own
+// team's keys as without it; a cycle lacking the second team's records is a clear error.
+TEST_F(ReportCli, TheSecondCsFreiburgTeamIsReportedUnderOpponent) {
+  synthetic_log::write(dir_ / "freiburg.log", 30, 1000, true);
+  auto r = run(fmt::format("report {} --format json", (dir_ / "freiburg.log").string()), false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto with = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(with.contains("opponent")) << r.out;
+  EXPECT_NEAR(with.at("opponent").at("roles").at("active").at("kept_mean_s").get<double>(), 1.4,
+              1e-9);
+  EXPECT_NEAR(with.at("opponent").at("skills").at("strategic").at("GoToPos").get<double>(), 62.5,
+              1e-9);
+  r = run(fmt::format("report {} --format json", (dir_ / "match.log").string()), false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto without = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(without.contains("opponent"));
+  EXPECT_EQ(with.at("roles"), without.at("roles"));
+  EXPECT_EQ(with.at("skills"), without.at("skills"));
+
+  r = run(fmt::format("report {}", (dir_ / "freiburg.log").string()));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("The opponent, a second CS Freiburg team"), std::string::npos) << r.out;
+
+  {
+    std::ofstream out(dir_ / "broken.log");
+    out << synthetic_log::header().dump() << '\n';
+    out << synthetic_log::cycle(0, 1000, true).dump() << '\n';
+    out << synthetic_log::cycle(1).dump() << '\n';  // the second team's records missing
+  }
+  r = run(fmt::format("report {}", (dir_ / "broken.log").string()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("opponent_players"), std::string::npos) << r.out;
+}
+
 }  // namespace

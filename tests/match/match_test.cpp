@@ -91,6 +91,8 @@ TEST(MatchLog, HasAHeaderOneLinePerCycleAndASummary) {
   for (const char* key : {"ball", "opponents", "global_ball", "score", "ball_filter", "events"}) {
     EXPECT_TRUE(c.contains(key)) << key;
   }
+  // Rushers have no players to record: the key is left out, the line is as before.
+  for (const auto& cycle : log.cycles) ASSERT_FALSE(cycle.contains("opponent_players"));
 }
 
 TEST(MatchLog, StaysReadableWhenTheMatchIsKilledMidLine) {
@@ -153,6 +155,8 @@ TEST(Report, ComputesTheTablesFromTheLog) {
   EXPECT_TRUE(json.at("roles").at("active").contains("not_unique_per_change_s"));
   EXPECT_TRUE(json.at("ball_filter").contains("rejected_percent"));
   EXPECT_TRUE(json.at("localization").contains("mean_error_deg"));
+  EXPECT_FALSE(report.opponent.has_value());
+  EXPECT_FALSE(json.contains("opponent"));  // no second CS Freiburg team in a rushers' log
 }
 
 // CS Freiburg against a second CS Freiburg team (robots 4–7, the mirrored field frame): both
@@ -160,7 +164,8 @@ TEST(Report, ComputesTheTablesFromTheLog) {
 // poses, turned back into the world's frame, match the truth), both go for the ball and both
 // goalkeepers keep to their own goals. LineLocalization uses only the odometry's increments and
 // no goal colours; Monte-Carlo localization weighs the goals' colours, so a wrong mirror of
-// the goal sensor shows there.
+// the goal sensor shows there. The log records the second team's players beside the own ones,
+// in the world's frame, and the report gives its figures.
 class FreiburgAgainstFreiburg
     : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
@@ -170,11 +175,18 @@ TEST_P(FreiburgAgainstFreiburg, BothTeamsPlayInTheirOwnFrames) {
   o.field = GetParam().first;
   o.localization = GetParam().second;
   Match m(o);
+  // Not temp_file(): a parameterized test's name has a '/'.
+  const fs::path log_file =
+      fs::temp_directory_path() /
+      (std::string("csf_freiburg_against_") + GetParam().first + "_" + GetParam().second + ".log");
+  csf::match::MatchLog writer(log_file, m);
+  double wall = 0.0;
   const Eigen::Vector2d own_goal(-4.5, 0.0), other_goal(4.5, 0.0);
   double own_closest = 1e9, other_closest = 1e9, own_keeper_off = 0.0, other_keeper_off = 0.0;
   long cycles = 0, own_localized = 0, other_localized = 0, other_roles_unique = 0;
   while (m.step()) {
     ++cycles;
+    writer.cycle(m, wall += 0.01);
     ASSERT_EQ(m.players().size(), 4u);
     ASSERT_EQ(m.opponent_players().size(), 4u);
     const auto truth = m.true_opponents();
@@ -210,6 +222,47 @@ TEST_P(FreiburgAgainstFreiburg, BothTeamsPlayInTheirOwnFrames) {
   EXPECT_GT(other_roles_unique, cycles * 9 / 10);
   EXPECT_LT(own_keeper_off, 1.8);
   EXPECT_LT(other_keeper_off, 1.8);
+
+  writer.cycle(m, wall += 0.01);
+  writer.finish(m, wall);
+  const auto log = csf::match::read_match_log(log_file);
+  ASSERT_EQ(log.cycles.size(), 250u);
+  for (const auto& c : log.cycles) {
+    const auto& records = c.at("opponent_players");
+    ASSERT_EQ(records.size(), 4u) << c.at("cycle");
+    for (int i = 0; i < 4; ++i) {
+      const auto& p = records[static_cast<std::size_t>(i)];
+      EXPECT_EQ(p.at("number"), i + 1);
+      // World frame: the truth is the opponent's true pose, logged beside it.
+      EXPECT_EQ(p.at("truth"), c.at("opponents")[static_cast<std::size_t>(i)]);
+      for (const char* key :
+           {"pose", "localized", "ball", "role", "utility", "module", "activation"}) {
+        EXPECT_TRUE(p.contains(key)) << key;
+      }
+    }
+    EXPECT_EQ(records[0].at("role"), "goalkeeper");
+  }
+  const auto report = csf::match::compute_report(log);
+  ASSERT_TRUE(report.opponent.has_value());
+  for (const char* role : {"active", "strategic", "support"}) {
+    ASSERT_TRUE(report.opponent->roles.contains(role)) << role;
+    EXPECT_GT(report.opponent->roles.at(role).kept_mean_s, 0.0) << role;
+  }
+  for (const char* role : {"goalkeeper", "active", "strategic", "support"}) {
+    ASSERT_TRUE(report.opponent->skills.contains(role)) << role;
+    double sum = 0.0;
+    for (const auto& [module, percent] : report.opponent->skills.at(role)) sum += percent;
+    EXPECT_NEAR(sum, 100.0, 1e-6) << role;
+  }
+  // Mirrored back into the world's frame (a wrong frame would put it metres off).
+  EXPECT_GT(report.opponent->mean_error_m, 0.0);
+  EXPECT_LT(report.opponent->mean_error_m, 0.3);
+  const auto json = csf::match::to_json(report);
+  ASSERT_TRUE(json.contains("opponent"));
+  for (const char* key : {"roles", "skills", "localization"}) {
+    EXPECT_TRUE(json.at("opponent").contains(key)) << key;
+  }
+  fs::remove(log_file);
 }
 
 INSTANTIATE_TEST_SUITE_P(Match, FreiburgAgainstFreiburg,

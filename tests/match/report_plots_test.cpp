@@ -1,12 +1,15 @@
 // csf report --plots: the pictures of a hand-written log (synthetic_log.hpp) are PNGs of the
 // documented sizes and show the traces, roles and module shares in their colours where the
 // renderer's mapping and the chart layouts say; bad directories and logs are clear errors.
+// csf report's figures of a second CS Freiburg team (`opponent_players`, ReportOpponent): its
+// Table I, Table II and localization error from a log whose every figure is known.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <string>
 
 #include <csf/error.hpp>
@@ -34,9 +37,10 @@ class ReportPlots : public ::testing::Test {
     std::error_code ignored;
     fs::remove_all(dir_, ignored);
   }
-  csf::match::MatchLogData log(int cycles = 30, int second_half_from = 1000) const {
+  csf::match::MatchLogData log(int cycles = 30, int second_half_from = 1000,
+                               bool with_opponent = false) const {
     const fs::path file = dir_ / "match.log";
-    synthetic_log::write(file, cycles, second_half_from);
+    synthetic_log::write(file, cycles, second_half_from, with_opponent);
     return csf::match::read_match_log(file);
   }
   fs::path dir_;
@@ -259,6 +263,85 @@ TEST_F(ReportPlots, AWindowBelowOneSecondIsRejected) {
                [&] { csf::match::write_plots(data, dir_ / "plots", {.trace_seconds = 0.5}); });
   expect_error(csf::ErrorCode::config_invalid, "at least 1",
                [&] { csf::match::write_plots(data, dir_ / "plots", {.trace_seconds = -1.0}); });
+}
+
+// The second CS Freiburg team's figures (synthetic_log::opponent_players: every one known).
+using ReportOpponent = ReportPlots;
+
+TEST_F(ReportOpponent, ReportsTheSecondTeamsTablesAndLocalization) {
+  const auto report = csf::match::compute_report(log(30, 1000, true));
+  ASSERT_TRUE(report.opponent.has_value());
+  const auto& o = *report.opponent;
+  ASSERT_EQ(o.roles.size(), 3u);
+  EXPECT_NEAR(o.roles.at("active").kept_mean_s, 1.4, 1e-9);
+  EXPECT_NEAR(o.roles.at("strategic").kept_mean_s, 1.6, 1e-9);
+  EXPECT_NEAR(o.roles.at("support").kept_mean_s, 3.0, 1e-9);
+  EXPECT_EQ(o.roles.at("active").changes, 2);
+  EXPECT_EQ(o.roles.at("strategic").changes, 2);
+  EXPECT_EQ(o.roles.at("support").changes, 0);
+  EXPECT_NEAR(o.roles.at("active").not_unique_per_change_s, 0.0, 1e-9);
+  EXPECT_NEAR(o.roles.at("strategic").not_unique_per_change_s, 0.1, 1e-9);
+  EXPECT_NEAR(o.roles.at("support").not_unique_per_change_s, 0.0, 1e-9);
+  EXPECT_NEAR(o.skills.at("goalkeeper").at("Goalie"), 100.0, 1e-9);
+  EXPECT_NEAR(o.skills.at("active").at("GoToBall"), 100.0, 1e-9);
+  EXPECT_NEAR(o.skills.at("strategic").at("GoToPos"), 62.5, 1e-9);
+  EXPECT_NEAR(o.skills.at("strategic").at("(none)"), 37.5, 1e-9);
+  EXPECT_NEAR(o.skills.at("support").at("ObserveBall"), 100.0, 1e-9);
+  EXPECT_EQ(o.skills.size(), 4u);
+  // The unlocalized player's 5 m do not count; the support player's 0.5 m and 0.1 rad do.
+  EXPECT_NEAR(o.mean_error_m, 30 * 0.5 / 110.0, 1e-9);
+  EXPECT_NEAR(o.mean_error_deg, 30 * 0.1 / 110.0 * 180.0 / std::numbers::pi, 1e-6);
+
+  const auto json = csf::match::to_json(report);
+  ASSERT_TRUE(json.contains("opponent"));
+  const auto& oj = json.at("opponent");
+  EXPECT_NEAR(oj.at("roles").at("strategic").at("kept_mean_s").get<double>(), 1.6, 1e-9);
+  EXPECT_NEAR(oj.at("roles").at("strategic").at("not_unique_per_change_s").get<double>(), 0.1,
+              1e-9);
+  EXPECT_EQ(oj.at("roles").at("active").at("changes"), 2);
+  EXPECT_NEAR(oj.at("skills").at("strategic").at("GoToPos").get<double>(), 62.5, 1e-9);
+  EXPECT_NEAR(oj.at("localization").at("mean_error_m").get<double>(), 15.0 / 110.0, 1e-9);
+  EXPECT_TRUE(oj.at("localization").contains("mean_error_deg"));
+  const std::string text = csf::match::to_text(report);
+  const auto section = text.find("second CS Freiburg team");
+  ASSERT_NE(section, std::string::npos) << text;
+  EXPECT_NE(text.find("strategic: GoToPos", section), std::string::npos) << text;
+  EXPECT_NE(text.find("localization error: 0.136 m", section), std::string::npos) << text;
+}
+
+TEST_F(ReportOpponent, TheOwnFiguresAndKeysStayAsWithoutTheSecondTeam) {
+  const auto with = csf::match::compute_report(log(30, 1000, true));
+  const auto without = csf::match::compute_report(log());
+  EXPECT_FALSE(without.opponent.has_value());
+  auto with_json = csf::match::to_json(with);
+  const auto without_json = csf::match::to_json(without);
+  EXPECT_FALSE(without_json.contains("opponent"));
+  EXPECT_EQ(csf::match::to_text(without).find("second CS Freiburg team"), std::string::npos);
+  with_json.erase("opponent");
+  EXPECT_EQ(with_json, without_json);
+  // The pictures show the own team only, with or without the second team's records.
+  const auto files = csf::match::write_plots(log(30, 1000, true), dir_ / "plots");
+  EXPECT_EQ(files.size(), 3u);
+}
+
+TEST_F(ReportOpponent, EmptyOpponentRecordsGiveNoOpponentFigures) {
+  auto data = log();
+  for (auto& c : data.cycles) c["opponent_players"] = nlohmann::json::array();
+  const auto report = csf::match::compute_report(data);
+  EXPECT_FALSE(report.opponent.has_value());
+  EXPECT_FALSE(csf::match::to_json(report).contains("opponent"));
+}
+
+TEST_F(ReportOpponent, ACycleLackingTheSecondTeamOrAFieldOfItIsAnError) {
+  auto data = log(30, 1000, true);
+  data.cycles[7].erase("opponent_players");
+  EXPECT_THROW(csf::match::compute_report(data), nlohmann::json::exception);
+  data = log(30, 1000, true);
+  data.cycles[3]["opponent_players"][2].erase("role");
+  EXPECT_THROW(csf::match::compute_report(data), nlohmann::json::exception);
+  data = log(30, 1000, true);
+  data.cycles[3]["opponent_players"][3]["truth"] = {1.0};  // too short a pose
+  EXPECT_THROW(csf::match::compute_report(data), nlohmann::json::exception);
 }
 
 }  // namespace

@@ -30,6 +30,23 @@ json events(const std::vector<sim::RefereeEvent>& list) {
   return out;
 }
 
+// One record per player of a CS Freiburg team; the views are already in the world's frame.
+json player_records(const std::vector<PlayerView>& views) {
+  json out = json::array();
+  for (const PlayerView& v : views) {
+    out.push_back({{"number", v.number},
+                   {"truth", pose(v.truth)},
+                   {"pose", pose(v.believed)},
+                   {"localized", v.localized},
+                   {"ball", v.ball ? point(*v.ball) : json(nullptr)},
+                   {"role", v.role},
+                   {"utility", v.utility},
+                   {"module", v.module},
+                   {"activation", v.activation}});
+  }
+  return out;
+}
+
 }  // namespace
 
 MatchLog::MatchLog(const std::filesystem::path& file, const Match& match)
@@ -53,36 +70,31 @@ MatchLog::MatchLog(const std::filesystem::path& file, const Match& match)
 }
 
 void MatchLog::cycle(const Match& match, double wall_s) {
-  json players = json::array();
-  for (const PlayerView& v : match.players()) {
-    players.push_back({{"number", v.number},
-                       {"truth", pose(v.truth)},
-                       {"pose", pose(v.believed)},
-                       {"localized", v.localized},
-                       {"ball", v.ball ? point(*v.ball) : json(nullptr)},
-                       {"role", v.role},
-                       {"utility", v.utility},
-                       {"module", v.module},
-                       {"activation", v.activation}});
-  }
+  json players = player_records(match.players());
   json opponents = json::array();
   for (const auto& p : match.true_opponents()) opponents.push_back(pose(p));
   const auto global = match.global_ball();
   const auto filter = match.ball_filter();
   const sim::Score s = match.score();
-  line(json{{"cycle", match.cycle() - 1},
-            {"t", csf::seconds(match.last_cycle().time)},
-            {"wall_s", wall_s},
-            {"half", match.half()},
-            {"score", {s.own, s.opponent}},
-            {"ball", point(match.true_ball())},
-            {"opponents", opponents},
-            {"players", players},
-            {"global_ball", global ? point(*global) : json(nullptr)},
-            {"ball_filter", {{"observations", filter.observations}, {"rejected", filter.rejected}}},
-            {"failures", match.last_cycle().failures()},
-            {"events", events(match.new_events())}}
-           .dump());
+  json record{
+      {"cycle", match.cycle() - 1},
+      {"t", csf::seconds(match.last_cycle().time)},
+      {"wall_s", wall_s},
+      {"half", match.half()},
+      {"score", {s.own, s.opponent}},
+      {"ball", point(match.true_ball())},
+      {"opponents", opponents},
+      {"players", players},
+      {"global_ball", global ? point(*global) : json(nullptr)},
+      {"ball_filter", {{"observations", filter.observations}, {"rejected", filter.rejected}}},
+      {"failures", match.last_cycle().failures()},
+      {"events", events(match.new_events())}};
+  // Only a second CS Freiburg team has players to record. Leaving the key out otherwise keeps
+  // a rushers' log as it was, and the addition purely additive: old readers ignore it (version 1).
+  if (!match.opponent_players().empty()) {
+    record["opponent_players"] = player_records(match.opponent_players());
+  }
+  line(record.dump());
 }
 
 void MatchLog::finish(const Match& match, double wall_s) {

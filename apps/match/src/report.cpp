@@ -55,11 +55,13 @@ MatchLogData read_match_log(const std::filesystem::path& file) {
   return out;
 }
 
-Report compute_report(const MatchLogData& log) {
-  Report r;
-  r.truncated = log.truncated;
-  const double period = log.header.value("period_s", 0.1);
-  const int goalkeeper = log.header.value("goalkeeper", 1);
+namespace {
+
+// Table I, Table II and the localization error of the team whose player records are under
+// `key` in every cycle; `goalkeeper` is the shirt number that holds no field role.
+TeamFigures team_figures(const std::vector<json>& cycles, const char* key, int goalkeeper,
+                         double period) {
+  TeamFigures r;
   // Per field player: its role in the previous cycle and since when it held it.
   struct Holding {
     std::string role;
@@ -72,9 +74,9 @@ Report compute_report(const MatchLogData& log) {
   std::map<std::string, int> role_cycles;
   double error_sum = 0.0, heading_sum = 0.0;
   long error_n = 0;
-  for (const json& c : log.cycles) {
+  for (const json& c : cycles) {
     std::map<std::string, int> holders;
-    for (const json& p : c.at("players")) {
+    for (const json& p : c.at(key)) {
       const int number = p.at("number").get<int>();
       const std::string role = p.at("role").get<std::string>();
       const std::string module = p.at("module").get<std::string>();
@@ -95,9 +97,10 @@ Report compute_report(const MatchLogData& log) {
       if (p.at("localized").get<bool>()) {
         const auto& t = p.at("truth");
         const auto& b = p.at("pose");
-        error_sum += std::hypot(t[0].get<double>() - b[0].get<double>(),
-                                t[1].get<double>() - b[1].get<double>());
-        double dh = std::remainder(t[2].get<double>() - b[2].get<double>(), 2 * std::numbers::pi);
+        error_sum += std::hypot(t.at(0).get<double>() - b.at(0).get<double>(),
+                                t.at(1).get<double>() - b.at(1).get<double>());
+        double dh =
+            std::remainder(t.at(2).get<double>() - b.at(2).get<double>(), 2 * std::numbers::pi);
         heading_sum += std::abs(dh);
         ++error_n;
       }
@@ -105,12 +108,6 @@ Report compute_report(const MatchLogData& log) {
     for (const auto& [role, n] : holders) {
       if (n > 1) ++duplicated[role];
     }
-    for (const json& e : c.at("events")) {
-      if (e.value("kind", "") == "penalty_area_violation" && e.value("team", "") == "own") {
-        ++r.own_penalty_violations;
-      }
-    }
-    r.failures += c.at("failures").size();
   }
   for (const auto& [number, h] : holding) {
     if (h.cycles > 0) kept[h.role].push_back(h.cycles);
@@ -131,6 +128,86 @@ Report compute_report(const MatchLogData& log) {
       r.skills[role][module] = 100.0 * n / std::max(1, role_cycles[role]);
     }
   }
+  if (error_n > 0) {
+    r.mean_error_m = error_sum / static_cast<double>(error_n);
+    r.mean_error_deg = heading_sum / static_cast<double>(error_n) * 180.0 / std::numbers::pi;
+  }
+  return r;
+}
+
+// A log of a match against a second CS Freiburg team records its players; one without the key
+// (older logs, rushers, none) or with only empty lists has no second team to report.
+bool has_opponent_players(const std::vector<json>& cycles) {
+  return std::any_of(cycles.begin(), cycles.end(), [](const json& c) {
+    const auto it = c.find("opponent_players");
+    return it != c.end() && it->is_array() && !it->empty();
+  });
+}
+
+json roles_json(const std::map<std::string, RoleFigures>& roles) {
+  json out = json::object();
+  for (const auto& [role, f] : roles) {
+    out[role] = {{"kept_mean_s", f.kept_mean_s},
+                 {"not_unique_per_change_s", f.not_unique_per_change_s},
+                 {"changes", f.changes}};
+  }
+  return out;
+}
+
+std::string tables_text(const std::map<std::string, RoleFigures>& roles,
+                        const std::map<std::string, std::map<std::string, double>>& skills) {
+  std::string out =
+      "\nTable I — roles (paper, RoboCup 2001: kept 5.4 / 5.7 / 8.1 s, not unique 0.106 / "
+      "0.076 / 0.075 s for active / strategic / support)\n";
+  out += fmt::format("  {:<10} {:>12} {:>26} {:>8}\n", "role", "kept (s)",
+                     "not unique per change (s)", "changes");
+  for (const char* role : {"active", "strategic", "support"}) {
+    const auto it = roles.find(role);
+    if (it == roles.end()) continue;
+    out += fmt::format("  {:<10} {:>12.1f} {:>26.2f} {:>8}\n", role, it->second.kept_mean_s,
+                       it->second.not_unique_per_change_s, it->second.changes);
+  }
+  out += "\nTable II — share of time per module and role (%)\n";
+  for (const auto& [role, modules] : skills) {
+    out += fmt::format("  {}:", role);
+    std::vector<std::pair<double, std::string>> sorted;
+    for (const auto& [m, p] : modules) sorted.emplace_back(-p, m);
+    std::sort(sorted.begin(), sorted.end());
+    for (const auto& [p, m] : sorted) out += fmt::format(" {} {:.0f}", m, -p);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string localization_text(double error_m, double error_deg) {
+  return fmt::format("localization error: {:.3f} m, {:.2f}° (mean over localized players)\n",
+                     error_m, error_deg);
+}
+
+}  // namespace
+
+Report compute_report(const MatchLogData& log) {
+  Report r;
+  r.truncated = log.truncated;
+  const double period = log.header.value("period_s", 0.1);
+  // Both CS Freiburg teams give their goalkeeper shirt 1 (docs/match.md).
+  const int goalkeeper = log.header.value("goalkeeper", 1);
+  TeamFigures own = team_figures(log.cycles, "players", goalkeeper, period);
+  r.roles = std::move(own.roles);
+  r.skills = std::move(own.skills);
+  r.mean_error_m = own.mean_error_m;
+  r.mean_error_deg = own.mean_error_deg;
+  if (has_opponent_players(log.cycles)) {
+    r.opponent = team_figures(log.cycles, "opponent_players", goalkeeper, period);
+  }
+  for (const json& c : log.cycles) {
+    for (const json& e : c.at("events")) {
+      if (e.value("kind", "") == "penalty_area_violation" && e.value("team", "") == "own") {
+        ++r.own_penalty_violations;
+      }
+    }
+    r.failures += c.at("failures").size();
+  }
   if (!log.cycles.empty()) {
     const json& last = log.cycles.back();
     r.own = last.at("score")[0].get<int>();
@@ -146,27 +223,17 @@ Report compute_report(const MatchLogData& log) {
     r.wall_s = log.summary->at("wall_s").get<double>();
   }
   r.realtime_factor = r.wall_s > 0.0 ? r.duration_s / r.wall_s : 0.0;
-  if (error_n > 0) {
-    r.mean_error_m = error_sum / static_cast<double>(error_n);
-    r.mean_error_deg = heading_sum / static_cast<double>(error_n) * 180.0 / std::numbers::pi;
-  }
   return r;
 }
 
 json to_json(const Report& r) {
-  json roles = json::object();
-  for (const auto& [role, f] : r.roles) {
-    roles[role] = {{"kept_mean_s", f.kept_mean_s},
-                   {"not_unique_per_change_s", f.not_unique_per_change_s},
-                   {"changes", f.changes}};
-  }
   const double rejected_percent =
       r.ball_observations > 0
           ? 100.0 * static_cast<double>(r.ball_rejected) / static_cast<double>(r.ball_observations)
           : 0.0;
-  return {
+  json out{
       {"score", {{"own", r.own}, {"opp", r.opp}}},
-      {"roles", roles},
+      {"roles", roles_json(r.roles)},
       {"skills", r.skills},
       {"ball_filter",
        {{"observations", r.ball_observations},
@@ -178,6 +245,14 @@ json to_json(const Report& r) {
       {"failures", r.failures},
       {"own_penalty_area_violations", r.own_penalty_violations},
       {"truncated", r.truncated}};
+  if (r.opponent) {
+    out["opponent"] = {{"roles", roles_json(r.opponent->roles)},
+                       {"skills", r.opponent->skills},
+                       {"localization",
+                        {{"mean_error_m", r.opponent->mean_error_m},
+                         {"mean_error_deg", r.opponent->mean_error_deg}}}};
+  }
+  return out;
 }
 
 std::string to_text(const Report& r) {
@@ -186,36 +261,21 @@ std::string to_text(const Report& r) {
   if (r.truncated) out += " (the log ends early: the last line was cut off)";
   out += fmt::format("\nsimulated {:.1f} s in {:.1f} s wall time: {:.1f}× real time\n",
                      r.duration_s, r.wall_s, r.realtime_factor);
-  out +=
-      "\nTable I — roles (paper, RoboCup 2001: kept 5.4 / 5.7 / 8.1 s, not unique 0.106 / "
-      "0.076 / 0.075 s for active / strategic / support)\n";
-  out += fmt::format("  {:<10} {:>12} {:>26} {:>8}\n", "role", "kept (s)",
-                     "not unique per change (s)", "changes");
-  for (const char* role : {"active", "strategic", "support"}) {
-    const auto it = r.roles.find(role);
-    if (it == r.roles.end()) continue;
-    out += fmt::format("  {:<10} {:>12.1f} {:>26.2f} {:>8}\n", role, it->second.kept_mean_s,
-                       it->second.not_unique_per_change_s, it->second.changes);
-  }
-  out += "\nTable II — share of time per module and role (%)\n";
-  for (const auto& [role, modules] : r.skills) {
-    out += fmt::format("  {}:", role);
-    std::vector<std::pair<double, std::string>> sorted;
-    for (const auto& [m, p] : modules) sorted.emplace_back(-p, m);
-    std::sort(sorted.begin(), sorted.end());
-    for (const auto& [p, m] : sorted) out += fmt::format(" {} {:.0f}", m, -p);
-    out += "\n";
-  }
+  out += tables_text(r.roles, r.skills);
   const double rejected = r.ball_observations > 0 ? 100.0 * static_cast<double>(r.ball_rejected) /
                                                         static_cast<double>(r.ball_observations)
                                                   : 0.0;
   out += fmt::format(
       "\nball observations: {}, rejected by the Markov filter: {} ({:.2f} %; paper 0.8 %)\n",
       r.ball_observations, r.ball_rejected, rejected);
-  out += fmt::format("localization error: {:.3f} m, {:.2f}° (mean over localized players)\n",
-                     r.mean_error_m, r.mean_error_deg);
+  out += localization_text(r.mean_error_m, r.mean_error_deg);
   out += fmt::format("component failures: {}; 10-second violations by CS Freiburg: {}\n",
                      r.failures, r.own_penalty_violations);
+  if (r.opponent) {
+    out += "\nThe opponent, a second CS Freiburg team:\n";
+    out += tables_text(r.opponent->roles, r.opponent->skills);
+    out += "\n" + localization_text(r.opponent->mean_error_m, r.opponent->mean_error_deg);
+  }
   return out;
 }
 

@@ -1,5 +1,6 @@
-# csf_skill_search_ball: SearchBall, turning on the spot until the ball is seen.
-csf_add_plugin(NAME csf_skill_search_ball SOURCES src/search_ball.cpp)
+# csf_skill_search_ball: SearchBall, turning on the spot until the ball is seen, driving towards
+# the last sighting when a full turn does not find it.
+csf_add_plugin(NAME csf_skill_search_ball SOURCES src/search_ball.cpp LINK csf::skill_support)
 
 if(CSF_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -2,8 +2,9 @@
 // The match log (docs/match.md, "Log format"): JSON lines, written as the match runs and
 // flushed after every cycle, so a killed match leaves a readable log up to its last whole line.
 // Line 1 is the header; then one line per control cycle with ground truth, every own player's
-// world model, role, utilities and selected module, the global model, the score and the
-// referee's events of that cycle; the last line (if the match ended) is the summary.
+// world model, role, utilities and selected module (and the same for a second CS Freiburg
+// team's players, opponent "freiburg"), the global model, the score and the referee's events of
+// that cycle; the last line (if the match ended) is the summary.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

@@ -2,7 +2,9 @@
 // What `csf report` computes from a match log (docs/match.md, "Report"): the score; the paper's
 // Table I (mean time a role was kept; mean time a role was not unique per role change) and
 // Table II (share of time each module ran, per role); the share of ball observations the
-// Markov filter rejected; the localization error; simulated seconds per wall second.
+// Markov filter rejected; the localization error; simulated seconds per wall second. For a
+// second CS Freiburg team (a log with `opponent_players`) its Table I, Table II and localization
+// error too.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -33,6 +35,14 @@ struct RoleFigures {
   int changes = 0;
 };
 
+/// One CS Freiburg team's Table I, Table II and localization error.
+struct TeamFigures {
+  std::map<std::string, RoleFigures> roles;  // active, strategic, support
+  // Per role (field roles and goalkeeper): module → percent of the cycles in that role.
+  std::map<std::string, std::map<std::string, double>> skills;
+  double mean_error_m = 0.0, mean_error_deg = 0.0;  // over the records that say localized
+};
+
 struct Report {
   int own = 0, opp = 0;
   std::map<std::string, RoleFigures> roles;  // active, strategic, support
@@ -46,8 +56,13 @@ struct Report {
   std::uint64_t failures = 0;
   int own_penalty_violations = 0;
   bool truncated = false;
+  // The second CS Freiburg team's figures, if the log has players of it (opponent "freiburg");
+  // the own team's stay in the fields above.
+  std::optional<TeamFigures> opponent;
 };
 
+/// Throws nlohmann::json::exception if a cycle lacks a key it needs (`opponent_players` too, in
+/// every cycle, once one cycle has a non-empty one).
 Report compute_report(const MatchLogData& log);
 nlohmann::json to_json(const Report& report);
 std::string to_text(const Report& report);
