@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The newcomer's first command: install what is needed, build, and run the main job: play a
-# short match of CS Freiburg against the rushers and print its report (log in build/run/). On the
-# way it shows the plugins, checks the example configuration and lints the shipped networks
-# against the skill plugins.
+# short match of CS Freiburg against the rushers and print its report (log and pictures of it in
+# build/run/). On the way it shows the plugins, checks the example configuration and lints the
+# shipped networks against the skill plugins.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,4 +23,4 @@ echo
 echo
 "$csf" match --seconds 60 --halves 2 --seed 1 --log build/run/match.log
 echo
-"$csf" report build/run/match.log
+"$csf" report build/run/match.log --plots build/run/plots

@@ -174,6 +174,7 @@ RobotState World::robot(int robot) const {
   s.time_to_kick_s =
       static_cast<double>(std::max<std::int64_t>(0, r.kick_ready_step - impl_->steps)) *
       impl_->config.physics_step_s;
+  s.placements = r.placements;
   return s;
 }
 
@@ -206,6 +207,7 @@ void World::place_robot(int robot, const csf::model::Pose2D& pose) {
   r.body->SetAngularVelocity(0.0f);
   r.velocity_frame = static_cast<float>(pose.theta);
   r.body->SetAwake(true);
+  ++r.placements;
 }
 
 }  // namespace csf::sim

@@ -31,6 +31,7 @@ struct SimRobot {
   // The heading in which the body's world velocity was set (mid-step, see drive_robots): the
   // frame in which that velocity is the robot's own (vx, vy).
   float velocity_frame = 0.0f;
+  std::uint64_t placements = 0;  // place_robot calls
 };
 
 struct World::Impl {

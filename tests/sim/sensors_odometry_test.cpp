@@ -112,6 +112,33 @@ TEST(SensorOdometry, WithNoiseItDriftsButStaysClose) {
   EXPECT_GT(travelled, 2.0);
 }
 
+TEST(SensorOdometry, APlacementByHandReachesThePoseExactlyAndMotionStaysNoisy) {
+  // The referee puts a robot at its kick-off spot, 3 m away and turned by 2.5 rad: the wheels
+  // did not do that, the robot is told where it was put. Its odometry moves by exactly that
+  // (with default noise, a drive that far would be off by centimetres and degrees); ordinary
+  // motion afterwards keeps its noise.
+  World world(field_2001());
+  world.add_robot(robot_at("a", 1.5, 0.5, 2.5));
+  SensorSuite suite(world, SensorConfig{}, 13);  // default noise
+  const Pose2D before = suite.odometry(0, kNow).pose;
+  const Pose2D from = world.robot(0).pose;
+  const Pose2D to{-1.2, 1.5, 0.0};
+  world.place_robot(0, to);
+  EXPECT_EQ(world.robot(0).placements, 1u);
+  const Pose2D after = suite.odometry(0, kNow).pose;
+  // The odometry frame starts at the true pose, so the displacement composes exactly.
+  const Eigen::Vector2d d = from.to_local(to.position());
+  const Pose2D expected = before * Pose2D{d.x(), d.y(), to.theta - from.theta};
+  EXPECT_NEAR(after.x, expected.x, 1e-6);
+  EXPECT_NEAR(after.y, expected.y, 1e-6);
+  EXPECT_NEAR(csf::model::normalize_angle(after.theta - expected.theta), 0.0, 1e-6);
+  // Then driving: noise again (the drift alone moves the heading off the truth).
+  for (int cycle = 0; cycle < 30; ++cycle) drive(world, cycle);
+  const Pose2D driven = suite.odometry(0, kNow).pose;
+  const Pose2D truth = world.robot(0).pose;
+  EXPECT_GT(std::abs(csf::model::normalize_angle(driven.theta - truth.theta)), 1e-4);
+}
+
 TEST(SensorOdometry, ARobotAddedLaterStartsAtItsFirstQuery) {
   World world(field_2001());
   world.add_robot(robot_at("a", -1.0, 0.5, 0.4));

@@ -32,6 +32,8 @@ struct RobotState {
   csf::model::Flippers flippers = csf::model::Flippers::open;
   bool holds_ball = false;
   double time_to_kick_s = 0.0;  // until the kicker is re-strained; 0: ready
+  // How often place_robot put it somewhere (a referee's or an operator's hand, not its wheels).
+  std::uint64_t placements = 0;
 };
 
 class World {
