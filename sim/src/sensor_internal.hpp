@@ -184,9 +184,9 @@ class OdometryModel {
 
  private:
   struct State {
-    csf::model::Pose2D last_true;  // the true pose at the previous call
-    double last_time = 0.0;        // world time at the previous call, s
-    csf::model::Pose2D pose;       // in the odometry frame
+    csf::model::Pose2D last_true;       // the true pose at the previous call
+    double last_time = 0.0;             // world time at the previous call, s
+    csf::model::Pose2D pose;            // in the odometry frame
     std::uint64_t last_placements = 0;  // RobotState::placements at the previous call
   };
   const OdometryConfig& config_;
