@@ -20,11 +20,28 @@ const FieldDefinition* RoleFields::of(model::Role role) const {
   }
 }
 
+namespace {
+
+constexpr model::Role kFieldRoles[] = {model::Role::active, model::Role::strategic,
+                                       model::Role::support};
+
+std::filesystem::path role_field_file(const std::filesystem::path& dir, model::Role role) {
+  return dir / fmt::format("{}.toml", model::to_string(role));
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> role_field_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto role : kFieldRoles) files.push_back(role_field_file(dir, role));
+  return files;
+}
+
 LoadedRoleFields load_role_fields(const std::filesystem::path& dir) {
   LoadedRoleFields result;
   RoleFields fields;
-  for (const auto role : {model::Role::active, model::Role::strategic, model::Role::support}) {
-    const auto file = dir / fmt::format("{}.toml", model::to_string(role));
+  for (const auto role : kFieldRoles) {
+    const auto file = role_field_file(dir, role);
     ParsedDefinition parsed;
     try {
       parsed = parse_definition_file(file);

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include <csf/error.hpp>
+#include <csf/model/geometry.hpp>
 
 #include "csf/match/match_log.hpp"
 
@@ -99,9 +100,8 @@ TeamFigures team_figures(const std::vector<json>& cycles, const char* key, int g
         const auto& b = p.at("pose");
         error_sum += std::hypot(t.at(0).get<double>() - b.at(0).get<double>(),
                                 t.at(1).get<double>() - b.at(1).get<double>());
-        double dh =
-            std::remainder(t.at(2).get<double>() - b.at(2).get<double>(), 2 * std::numbers::pi);
-        heading_sum += std::abs(dh);
+        heading_sum +=
+            std::abs(model::normalize_angle(t.at(2).get<double>() - b.at(2).get<double>()));
         ++error_n;
       }
     }

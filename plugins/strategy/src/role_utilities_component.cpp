@@ -109,7 +109,7 @@ class RoleUtilities final : public csf::Component {
     bindings().read(p, settings_);
     bindings().validate("RoleUtilities", [&] { settings_.utility.validate(); });
     dir_ = p.string("fields");
-    if (p.boolean("watch")) watch_.emplace(field_files(dir_));
+    if (p.boolean("watch")) watch_.emplace(csf::fields::role_field_files(dir_));
     auto loaded = csf::fields::load_role_fields(dir_);
     if (!loaded.ok()) {
       throw csf::Error(csf::ErrorCode::config_invalid,
@@ -170,11 +170,6 @@ class RoleUtilities final : public csf::Component {
   }
 
  private:
-  // The files load_role_fields() reads: what `watch` polls.
-  static std::vector<std::filesystem::path> field_files(const std::filesystem::path& dir) {
-    return {dir / "active.toml", dir / "strategic.toml", dir / "support.toml"};
-  }
-
   static std::string describe(const csf::fields::LoadedRoleFields& loaded) {
     std::string out;
     for (const auto& problem : loaded.problems) out += "\n" + csf::format_problem(problem);

@@ -21,6 +21,10 @@ struct LoadedRoleFields {
   bool ok() const { return problems.empty(); }
 };
 
+/// <dir>/active.toml, strategic.toml and support.toml: the files load_role_fields reads, in
+/// that order (what a `watch` polls).
+std::vector<std::filesystem::path> role_field_files(const std::filesystem::path& dir);
+
 /// Reads <dir>/active.toml, strategic.toml and support.toml. A missing file is a problem (with
 /// its path), as is a file whose `role` is not the one its name says. Never throws for bad
 /// content.
