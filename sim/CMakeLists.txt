@@ -56,6 +56,7 @@ target_sources(csf_sim PRIVATE
 # The referee: kick-off, goals, halves, the 10-second rule, dropped balls.
 target_sources(csf_sim PRIVATE
   src/referee.cpp
+  src/referee_placement.cpp
 )
 
 # Pictures (Cairo, private: no public header includes it).
