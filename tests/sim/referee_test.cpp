@@ -1,6 +1,7 @@
 // The referee against the rules it promises (csf/sim/referee.hpp): kick-off placement, goals and
-// the restart, halves and full time, the 10-second rule, the dropped ball, the 2002 ball out, and
-// its configuration checks. Simulated time only: every test steps the World and calls observe().
+// the restart, halves and full time, the 10-second rule and its configuration checks; the dropped
+// ball and the 2002 ball out are in referee_ball_test.cpp. Simulated time only: every test steps
+// the World and calls observe().
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,80 +16,12 @@
 #include <csf/sim/referee.hpp>
 #include <csf/sim/world.hpp>
 
+#include "sim/referee_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 
 namespace {
 
-using csf::model::MotionCommand;
-using csf::sim::End;
-using csf::sim::EventKind;
-using csf::sim::Field;
-using csf::sim::Rect;
-using csf::sim::Referee;
-using csf::sim::RefereeConfig;
-using csf::sim::RefereeEvent;
-using csf::sim::Score;
-using csf::sim::Team;
-using csf::sim::World;
-using csf::sim::WorldConfig;
-using sim_test::footprint;
-using sim_test::penetration;
-
-// A match world: `own` robots of the own team, then `opponent` robots of the other, lined up
-// along the side lines out of each other's way; the ball on the centre spot.
-WorldConfig match_world(int own, int opponent, Field field = Field::rules_2001()) {
-  WorldConfig config;
-  config.field = field;
-  for (int k = 0; k < own; ++k) {
-    config.robots.push_back(
-        sim_test::robot_at(("own-" + std::to_string(k)).c_str(), -3.5 + 1.0 * k, -2.0, 0.0));
-  }
-  for (int k = 0; k < opponent; ++k) {
-    auto rc = sim_test::robot_at(("opp-" + std::to_string(k)).c_str(), 3.5 - 1.0 * k, 2.0,
-                                 std::numbers::pi);
-    rc.team = Team::opponent;
-    config.robots.push_back(rc);
-  }
-  return config;
-}
-
-// Steps the world one control cycle at a time and lets the referee judge, for `seconds`.
-void play(World& world, Referee& referee, double seconds) {
-  const double until = world.time() + seconds - 1e-9;
-  while (world.time() < until) {
-    world.step_cycle();
-    referee.observe();
-  }
-}
-
-std::vector<RefereeEvent> of_kind(const Referee& referee, EventKind kind) {
-  std::vector<RefereeEvent> out;
-  for (const auto& e : referee.events()) {
-    if (e.kind == kind) out.push_back(e);
-  }
-  return out;
-}
-
-double distance_to_rect(const sim_test::Corners& c, const Eigen::Vector2d& p) {
-  // The robot's rectangle from its corners: centre, axes and half extents.
-  const Eigen::Vector2d centre = (c[0] + c[2]) / 2;
-  const Eigen::Vector2d u = (c[0] - c[1]).normalized(), v = (c[0] - c[3]).normalized();
-  const double hl = (c[0] - c[1]).norm() / 2, hw = (c[0] - c[3]).norm() / 2;
-  const Eigen::Vector2d d = p - centre;
-  return std::hypot(std::max(std::abs(d.dot(u)) - hl, 0.0), std::max(std::abs(d.dot(v)) - hw, 0.0));
-}
-
-sim_test::Corners body(const World& world, int robot) {
-  const auto& rc = world.robot_config(robot);
-  return footprint(world.robot(robot).pose, rc.length, rc.width);
-}
-
-bool body_overlaps(const sim_test::Corners& c, const Rect& r) {
-  const sim_test::Corners area = {
-      Eigen::Vector2d{r.x_max, r.y_max}, Eigen::Vector2d{r.x_min, r.y_max},
-      Eigen::Vector2d{r.x_min, r.y_min}, Eigen::Vector2d{r.x_max, r.y_min}};
-  return penetration(c, area) > 0.0;
-}
+using namespace referee_test;
 
 // --- Kick-off ----------------------------------------------------------------------------------
 
@@ -535,179 +468,6 @@ TEST(RefereePenaltyArea, StoppedPlayDoesNotCount) {
   play(world, referee, 2.9);
   EXPECT_EQ(of_kind(referee, EventKind::goal).size(), 1u);
   EXPECT_TRUE(of_kind(referee, EventKind::penalty_area_violation).empty());
-}
-
-// --- Dropped ball ------------------------------------------------------------------------------
-
-TEST(RefereeDroppedBall, BallSqueezedBetweenOpponentsIsDroppedOnAFreeNeutralSpot) {
-  World world(match_world(1, 1));
-  Referee referee(world, {.stuck_time_s = 2.0});
-  referee.kick_off(Team::own);
-  // The own robot faces +x, the opponent −x; the ball between their plates; both push.
-  const double r = world.config().ball.radius, gap = 0.45 / 2 + r + 0.02;
-  world.place_robot(1, {1.5 + gap, 0.0, std::numbers::pi});
-  world.place_ball(1.5, 0.0);
-  world.place_robot(0, {1.5 - gap, 0.0, 0.0});
-  world.set_command(0, {.v = 0.3});
-  world.set_command(1, {.v = 0.3});
-  play(world, referee, 1.5);
-  EXPECT_GT(referee.time_stuck(), 1.0);
-  EXPECT_LT(std::hypot(world.ball().vx, world.ball().vy), 0.1);
-  EXPECT_TRUE(of_kind(referee, EventKind::dropped_ball).empty());
-  play(world, referee, 1.5);
-  const auto drops = of_kind(referee, EventKind::dropped_ball);
-  ASSERT_EQ(drops.size(), 1u);
-  EXPECT_GT(drops[0].t_s, 2.0);
-  EXPECT_LT(drops[0].t_s, 3.0);
-  const auto ball = world.ball();
-  EXPECT_EQ(referee.time_stuck(), 0.0);
-  // On a neutral spot: the centre or (±L/4, ±W/4); no robot within the clearance.
-  const Field& field = world.config().field;
-  const bool neutral = (std::abs(ball.x) < 1e-5 && std::abs(ball.y) < 1e-5) ||
-                       (std::abs(std::abs(ball.x) - field.length / 4) < 1e-5 &&
-                        std::abs(std::abs(ball.y) - field.width / 4) < 1e-5);
-  EXPECT_TRUE(neutral) << ball.x << ", " << ball.y;
-  for (int i = 0; i < world.robot_count(); ++i) {
-    EXPECT_GT(distance_to_rect(body(world, i), {ball.x, ball.y}), r + 0.5);
-  }
-  // The robots push on; the ball is gone from between them: no second drop.
-  play(world, referee, 4.0);
-  EXPECT_EQ(of_kind(referee, EventKind::dropped_ball).size(), 1u);
-}
-
-TEST(RefereeDroppedBall, BallEnclosedByOneTeamIsStuckOnlyIfConfigured) {
-  for (const bool both : {true, false}) {
-    SCOPED_TRACE(both ? "both teams needed" : "any two robots");
-    World world(match_world(2, 1));
-    Referee referee(world, {.stuck_time_s = 1.0, .stuck_needs_both_teams = both});
-    referee.kick_off(Team::opponent);
-    // Two own robots standing still, the ball at rest touching both.
-    const double r = world.config().ball.radius, gap = 0.45 / 2 + r + 0.02;
-    world.place_robot(1, {-1.0, -1.0 + gap, -std::numbers::pi / 2});
-    world.place_ball(-1.0, -1.0);
-    world.place_robot(0, {-1.0, -1.0 - gap, std::numbers::pi / 2});
-    play(world, referee, 2.0);
-    EXPECT_EQ(of_kind(referee, EventKind::dropped_ball).size(), both ? 0u : 1u);
-  }
-}
-
-TEST(RefereeDroppedBall, BallPinnedAgainstTheWallByOneRobotIsStuckUnlessSwitchedOff) {
-  for (const bool walls : {true, false}) {
-    SCOPED_TRACE(walls ? "walls count" : "walls do not count");
-    World world(match_world(1, 1));
-    Referee referee(world, {.stuck_time_s = 1.0, .stuck_counts_walls = walls});
-    referee.kick_off(Team::opponent);
-    // The ball at rest against the +y wall (inner face at y = 2.5), a robot touching it.
-    const double r = world.config().ball.radius;
-    world.place_ball(1.0, 2.5 - r - 0.01);
-    world.place_robot(0, {1.0, 2.5 - 2 * r - 0.01 - 0.45 / 2 - 0.02, std::numbers::pi / 2});
-    play(world, referee, 2.0);
-    EXPECT_EQ(of_kind(referee, EventKind::dropped_ball).size(), walls ? 1u : 0u);
-  }
-}
-
-TEST(RefereeDroppedBall, ABallAtRestForIdleTimeIsDroppedEvenUntouched) {
-  World world(match_world(1, 1));
-  Referee referee(world, {.idle_time_s = 3.0});
-  referee.kick_off(Team::own);
-  world.place_ball(2.0, -1.0, 0.0, 0.0);  // still, touched by nobody
-  play(world, referee, 2.5);
-  EXPECT_TRUE(of_kind(referee, EventKind::dropped_ball).empty());
-  play(world, referee, 1.0);
-  const auto drops = of_kind(referee, EventKind::dropped_ball);
-  ASSERT_EQ(drops.size(), 1u);
-  EXPECT_GT(drops[0].t_s, 3.0);
-  EXPECT_LT(drops[0].t_s, 3.3);
-  // Switched off: never.
-  World quiet(match_world(1, 1));
-  Referee patient(quiet, {.idle_time_s = 0.0});
-  patient.kick_off(Team::own);
-  quiet.place_ball(2.0, -1.0, 0.0, 0.0);
-  play(quiet, patient, 30.0);
-  EXPECT_TRUE(of_kind(patient, EventKind::dropped_ball).empty());
-}
-
-TEST(RefereeDroppedBall, ABallTouchedByNobodyIsNotStuck) {
-  World world(match_world(1, 1));
-  Referee referee(world, {.stuck_time_s = 0.5});
-  referee.kick_off(Team::own);
-  world.place_ball(0.5, -1.0, 0.0, 0.0);  // still, but touched by nobody
-  play(world, referee, 2.0);
-  EXPECT_EQ(referee.time_stuck(), 0.0);
-  EXPECT_TRUE(of_kind(referee, EventKind::dropped_ball).empty());
-}
-
-// --- 2002: the ball out of the field --------------------------------------------------------
-
-TEST(RefereeBallOut, BallOverTheSideLineIsPutBackInPlay) {
-  World world(match_world(1, 1, Field::rules_2002()));
-  Referee referee(world);
-  referee.kick_off(Team::own);
-  // Through the middle of a gap between two poles of the +y side line.
-  const Field& field = world.config().field;
-  const auto poles = field.poles();
-  double gap_x = 0.0;
-  for (std::size_t i = 0; i + 1 < poles.size(); ++i) {
-    if (poles[i].centre.y() > 0 && poles[i + 1].centre.y() > 0 && poles[i].centre.x() > 2.5 &&
-        poles[i].centre.x() < 3.5) {
-      gap_x = (poles[i].centre.x() + poles[i + 1].centre.x()) / 2;
-      break;
-    }
-  }
-  ASSERT_NE(gap_x, 0.0);
-  world.place_ball(gap_x, 1.5, 0.0, 2.0);
-  bool seen_outside = false;
-  for (int i = 0; i < 30 && of_kind(referee, EventKind::ball_out).empty(); ++i) {
-    world.step_cycle();
-    seen_outside = seen_outside || world.ball().y > field.half_width();
-    referee.observe();
-  }
-  EXPECT_TRUE(seen_outside);
-  const auto outs = of_kind(referee, EventKind::ball_out);
-  ASSERT_EQ(outs.size(), 1u);
-  const auto ball = world.ball();
-  EXPECT_NEAR(ball.y, field.half_width() - 0.5, 1e-5);
-  EXPECT_NEAR(ball.x, gap_x, 1e-5);
-  EXPECT_EQ(ball.vx, 0.0);
-  EXPECT_EQ(ball.vy, 0.0);
-  EXPECT_TRUE(referee.in_play());
-  play(world, referee, 2.0);
-  EXPECT_EQ(of_kind(referee, EventKind::ball_out).size(), 1u);
-}
-
-TEST(RefereeBallOut, BallOverTheGoalLineBesideTheGoalIsPutBackNotAGoal) {
-  World world(match_world(1, 1, Field::rules_2002()));
-  Referee referee(world);
-  referee.kick_off(Team::own);
-  const Field& field = world.config().field;
-  // Between the end-line poles beside the +x goal: find a gap with y in (1.5, 2.3).
-  const auto poles = field.poles();
-  double gap_y = 0.0;
-  for (std::size_t i = 0; i + 1 < poles.size(); ++i) {
-    const auto a = poles[i].centre, b = poles[i + 1].centre;
-    if (a.x() > field.half_length() && b.x() > field.half_length() && a.y() > 1.5 && b.y() > 1.5 &&
-        a.y() < 2.4 && b.y() < 2.4) {
-      gap_y = (a.y() + b.y()) / 2;
-      break;
-    }
-  }
-  ASSERT_NE(gap_y, 0.0);
-  world.place_ball(3.5, gap_y, 2.0, 0.0);
-  play(world, referee, 2.0);
-  EXPECT_TRUE(of_kind(referee, EventKind::goal).empty());
-  ASSERT_EQ(of_kind(referee, EventKind::ball_out).size(), 1u);
-  const Rect inside = {-field.half_length() + 0.5, -field.half_width() + 0.5,
-                       field.half_length() - 0.5, field.half_width() - 0.5};
-  EXPECT_TRUE(inside.contains({world.ball().x, world.ball().y}, 1e-5));
-}
-
-TEST(RefereeBallOut, WithWallsTheBallNeverLeaves) {
-  World world(match_world(1, 1));
-  Referee referee(world);
-  referee.kick_off(Team::own);
-  world.place_ball(2.0, 1.5, 0.0, 3.0);
-  play(world, referee, 3.0);
-  EXPECT_TRUE(of_kind(referee, EventKind::ball_out).empty());
 }
 
 // --- Configuration ---------------------------------------------------------------------------
