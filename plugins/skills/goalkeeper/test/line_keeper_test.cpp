@@ -66,6 +66,19 @@ TEST(GoalieLineKeeper, MovesAlongTheLineWithoutTurning) {
   EXPECT_TRUE(keeper.at_target());
 }
 
+TEST(GoalieLineKeeper, TurnedToATacticsHeadingItFollowsATargetMovedBySixCentimetres) {
+  // Arrived and turned to a tactic's heading (the corner), the keeper keeps that heading, and so
+  // stands, until the target moves farther than leave_tolerance; with 10 cm a target moved 6-9
+  // cm, as a ball beside the goal moves it, left the keeper where it was.
+  LineKeeper keeper(config());
+  const double turned = -kHalfPi + 0.6;
+  Trace t = follow(keeper, on_line(0.0), {0.0, turned}, 30);
+  ASSERT_TRUE(keeper.at_target());
+  t = follow(keeper, t.pose, {0.06, turned}, 40);
+  EXPECT_NEAR(t.pose.y, 0.06, 0.021);
+  EXPECT_NEAR(t.pose.theta, turned, config().heading_tolerance);
+}
+
 TEST(GoalieLineKeeper, FromTheKickOffPoseItTurnsBeforeItDrives) {
   // The referee places the keeper facing the opponent goal, its back 0.15 m from the goal line
   // (sim/src/referee.cpp): centre at x = −4.5 + 0.15 + 0.225.

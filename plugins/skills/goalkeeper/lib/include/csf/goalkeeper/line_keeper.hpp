@@ -47,8 +47,9 @@ struct LineKeeperConfig {
   // hardly moves it off the line.
   double drive_angle = 0.35;
   // m: closer than this to the target y it has arrived ... and farther than leave_tolerance it
-  // drives again. A tenth of the body's 0.45 m at most: with 0.10 a keeper stood still while
-  // a ball pushed at it 9 cm off its aim hit its edge and slid past into the goal (match logs).
+  // counts as on its way again. Arrived, it keeps a tactic's heading (the corner, the search),
+  // and turned that far it does not drive: with 0.10 a target moved 6-9 cm left it standing.
+  // Without a tactic heading it follows the target either way.
   double arrive_tolerance = 0.02;
   double leave_tolerance = 0.04;
   double heading_tolerance = 0.05;  // rad: a tactic's heading counts as reached ...
