@@ -142,7 +142,7 @@ add_subdirectory(planning)
 
 # Whole matches (apps/match): the team with the full plugin stack against the rushers, the log
 # and the report.
-add_executable(match_tests match/match_test.cpp)
+add_executable(match_tests match/match_test.cpp match/rushers_test.cpp)
 target_link_libraries(match_tests PRIVATE csf::match GTest::gtest_main csf_warnings)
 target_compile_definitions(match_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}"
                                                CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")

@@ -20,8 +20,8 @@
 #include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 #include <csf/transport.hpp>
+#include <csf/match/rushers.hpp>
 
-#include "rushers.hpp"
 
 namespace csf::match {
 
@@ -91,7 +91,7 @@ struct Match::Impl {
   std::optional<sim::Referee> referee;
   std::vector<int> rushers;    // robot indices
   std::vector<int> opponents;  // robot indices of Team::opponent (rushers or the second team)
-  RusherConfig rusher_config;
+  std::optional<Rushers> rusher_team;  // their controller, with --opponent rushers
   Eigen::Vector2d ball_at_sensing = Eigen::Vector2d::Zero();
   std::vector<model::Pose2D> opponents_at_sensing;
   std::vector<sim::RefereeEvent> new_events;
@@ -149,7 +149,11 @@ void Match::Impl::build() {
     add_robots(config, b);
     for (int i = 0; i < kTeamSize; ++i) opponents.push_back(b.first_robot + i);
   }
-  rusher_config.speed = options.rusher_speed;
+  if (!rushers.empty()) {
+    RusherConfig rc;
+    rc.speed = options.rusher_speed;
+    rusher_team.emplace(rushers, rc);
+  }
   world.emplace(config);
   sim::RefereeConfig rules;
   rules.half_duration_s = options.half_seconds;
@@ -257,9 +261,11 @@ bool Match::step() {
   Impl& m = *impl_;
   if (m.referee->finished()) return false;
   // The opponents act on the world as it is now; the own players sense it in run_cycle().
-  const auto commands = rusher_commands(*m.world, m.rushers, m.rusher_config);
-  for (std::size_t k = 0; k < m.rushers.size(); ++k)
-    m.world->set_command(m.rushers[k], commands[k]);
+  if (m.rusher_team) {
+    const auto commands = m.rusher_team->commands(*m.world);
+    for (std::size_t k = 0; k < m.rushers.size(); ++k)
+      m.world->set_command(m.rushers[k], commands[k]);
+  }
   std::vector<model::Pose2D> sensed;
   for (int r = 0; r < m.world->robot_count(); ++r) sensed.push_back(m.world->robot(r).pose);
   const sim::BallState b = m.world->ball();

@@ -1,28 +1,60 @@
-// The rushers' controller (rushers.hpp).
-#include "rushers.hpp"
+// The rushers' controller (csf/match/rushers.hpp).
+#include <csf/match/rushers.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
 
 namespace csf::match {
 
-std::vector<model::MotionCommand> rusher_commands(const sim::World& world,
-                                                  const std::vector<int>& robots,
-                                                  const RusherConfig& config) {
+namespace {
+
+// The point nearest to `q` outside `area` grown by `margin`, on the playable field (the side
+// of a penalty area on the goal line is not an exit). `q` itself when it is outside already.
+Eigen::Vector2d outside(const sim::Rect& area, double margin, const sim::Field& field,
+                        const Eigen::Vector2d& q) {
+  if (!area.contains(q, margin)) return q;
+  const double e = margin + 0.05;
+  const std::array<Eigen::Vector2d, 4> exits{
+      Eigen::Vector2d(area.x_max + e, q.y()), Eigen::Vector2d(area.x_min - e, q.y()),
+      Eigen::Vector2d(q.x(), area.y_max + e), Eigen::Vector2d(q.x(), area.y_min - e)};
+  const double reach_x = field.half_length() - 0.3, reach_y = field.half_width() - 0.3;
+  Eigen::Vector2d best = q;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& x : exits) {
+    if (std::abs(x.x()) > reach_x || std::abs(x.y()) > reach_y) continue;
+    if ((x - q).norm() < best_d) best_d = (x - q).norm(), best = x;
+  }
+  return best;
+}
+
+}  // namespace
+
+Rushers::Rushers(std::vector<int> robots, RusherConfig config)
+    : robots_(std::move(robots)), config_(config), clocks_(robots_.size()) {}
+
+std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
+  const sim::Field& field = world.config().field;
   const sim::BallState b = world.ball();
   const Eigen::Vector2d ball(b.x, b.y);
-  const Eigen::Vector2d goal(-world.config().field.half_length(), 0.0);  // the one they attack
+  const Eigen::Vector2d goal(-field.half_length(), 0.0);  // the one they attack
   const Eigen::Vector2d to_goal = (goal - ball).normalized();
+  const double now = world.time();
   std::vector<model::MotionCommand> out;
-  for (int r : robots) {
+  for (std::size_t k = 0; k < robots_.size(); ++k) {
+    const int r = robots_[k];
     const sim::RobotState s = world.robot(r);
+    const sim::RobotConfig& rc = world.robot_config(r);
     const Eigen::Vector2d p = s.pose.position();
     // The spot behind the ball, kept inside the field: a ball in a corner or at a wall has its
     // spot behind the wall, where no robot can stand; then the rusher goes straight at the ball
     // and knocks it out along the wall.
-    const Eigen::Vector2d wanted = ball - config.behind_ball * to_goal;
-    const double reach_x = world.config().field.half_length() - 0.3;
-    const double reach_y = world.config().field.half_width() - 0.3;
+    const Eigen::Vector2d wanted = ball - config_.behind_ball * to_goal;
+    const double reach_x = field.half_length() - 0.3;
+    const double reach_y = field.half_width() - 0.3;
     const Eigen::Vector2d spot(std::clamp(wanted.x(), -reach_x, reach_x),
                                std::clamp(wanted.y(), -reach_y, reach_y));
     const bool spot_unreachable = (spot - wanted).norm() > 0.1;
@@ -40,8 +72,31 @@ std::vector<model::MotionCommand> rusher_commands(const sim::World& world,
       const double sign = from_ball.dot(side) >= 0.0 ? 1.0 : -1.0;
       target = ball + sign * 0.6 * side - 0.2 * to_goal;
     }
-    Eigen::Vector2d v = config.gain * (target - p);
-    if (v.norm() > config.speed) v *= config.speed / v.norm();
+    // The 10-second rule. The body counts as in an area when its circumcircle overlaps it, a
+    // little earlier than the referee's exact test.
+    const double body = 0.5 * std::hypot(rc.length, rc.width);
+    std::optional<sim::Rect> area;
+    for (const sim::End end : {sim::End::own, sim::End::opponent}) {
+      if (field.penalty_area(end).contains(p, body)) area = field.penalty_area(end);
+    }
+    AreaClock& clock = clocks_[k];
+    if (!area) {
+      clock.entered_s = -1.0;
+    } else {
+      if (clock.entered_s < 0.0) clock.entered_s = now;
+      if (now - clock.entered_s > config_.area_limit_s) clock.rest_until_s = now + config_.area_rest_s;
+    }
+    if (now < clock.rest_until_s) {
+      if (area) {
+        target = outside(*area, body, field, p);  // out by the nearest side
+      } else {
+        for (const sim::End end : {sim::End::own, sim::End::opponent}) {
+          target = outside(field.penalty_area(end), body, field, target);  // wait at the edge
+        }
+      }
+    }
+    Eigen::Vector2d v = config_.gain * (target - p);
+    if (v.norm() > config_.speed) v *= config_.speed / v.norm();
     // Face the goal (the kicker is at the front).
     const double want = std::atan2(to_goal.y(), to_goal.x());
     const double heading_error = model::normalize_angle(want - s.pose.theta);
@@ -49,12 +104,12 @@ std::vector<model::MotionCommand> rusher_commands(const sim::World& world,
     const double cth = std::cos(s.pose.theta), sth = std::sin(s.pose.theta);
     c.v = cth * v.x() + sth * v.y();  // into the robot frame
     c.vy = -sth * v.x() + cth * v.y();
-    c.omega = std::clamp(config.turn_gain * heading_error, -3.0, 3.0);
+    c.omega = std::clamp(config_.turn_gain * heading_error, -3.0, 3.0);
     const double goal_bearing =
         model::normalize_angle(std::atan2(goal.y() - p.y(), goal.x() - p.x()) - s.pose.theta);
     const Eigen::Vector2d local = s.pose.to_local(ball);
     const bool in_mouth = local.x() > 0.2 && local.x() < 0.42 && std::abs(local.y()) < 0.15;
-    if (in_mouth && std::abs(goal_bearing) < config.kick_angle) c.kick = model::Kick::strong;
+    if (in_mouth && std::abs(goal_bearing) < config_.kick_angle) c.kick = model::Kick::strong;
     out.push_back(c);
   }
   return out;

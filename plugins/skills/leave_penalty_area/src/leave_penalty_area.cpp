@@ -80,6 +80,7 @@ class LeavePenaltyArea final : public csf::Skill {
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
     request.push_when_blocked = true;  // boxed in by robots: push out rather than break the rule
+    request.may_reverse = true;        // pinned, it cannot turn to an exit behind it
     const auto step = navigator_->step(request);
     command = step.command;
     if (auto message = csf::skills::announcement_message(step)) {

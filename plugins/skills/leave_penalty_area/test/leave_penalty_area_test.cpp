@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <csf/error.hpp>
+#include <csf/model/geometry.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/sim/field.hpp>
@@ -129,6 +130,15 @@ TEST(LeavePenaltyArea, BoxedInItPushesOutInsteadOfStanding) {
   const Leave run = leave({-4.0, 0.0, 0.0}, End::own, ring, 80);
   expect_left(run, End::own, 6.0);
   EXPECT_GT(run.pose.x, -3.5);  // the nearest way out: forwards
+}
+
+TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {
+  // Just inside the own area, facing the own goal: the way out is 0.6 m behind it. Pinned by
+  // opponents a robot often cannot turn (match logs), so it backs out without turning round.
+  const Leave run = leave({-3.6, 0.3, kPi}, End::own, {}, 40);
+  expect_left(run, End::own, 1.5);
+  EXPECT_GT(run.pose.x, -3.5);
+  EXPECT_LT(std::abs(csf::model::normalize_angle(run.pose.theta - kPi)), 0.3);  // not turned
 }
 
 TEST(LeavePenaltyArea, LeavesOnThe2002FieldToo) {

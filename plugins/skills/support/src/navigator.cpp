@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -20,6 +21,9 @@ constexpr double kGoalSearchStep = 0.05;  // m, back from an occupied target tow
 constexpr double kEscapeStep = 0.4;       // m, the length of the way out of a too-close start
 constexpr double kEscapeScale = 0.5;      // of the speed limit, on the way out
 constexpr double kPushScale = 0.6;        // of the speed limit, pushing through without a path
+// may_reverse: a target this close and this far off the heading is backed to.
+constexpr double kReverseReach = 1.0;  // m
+constexpr double kReverseAngle = 2.0;  // rad
 
 // The closest point of a block to `p`.
 Eigen::Vector2d closest_point(const planning::Block& b, const Eigen::Vector2d& p) {
@@ -72,6 +76,7 @@ Navigator::Navigator(NavigatorConfig config)
 void Navigator::reset() {
   replanner_.reset();
   follower_.reset();
+  reversing_ = false;
 }
 
 planning::SharedPath shared_path(const model::TeammatePath& teammate, TimePoint now) {
@@ -134,6 +139,22 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
     // circle, so the robot can stand there): no path starts here. Step straight away from the
     // nearest wall or obstacle, slowly, until a plan can start again.
     out.command = follower_.step(pose, escape_path(scene, start), kEscapeScale);
+    return out;
+  }
+  const Eigen::Vector2d to_target = request.target - start;
+  const bool reverse =
+      request.may_reverse && to_target.norm() > config_.follower.goal_tolerance &&
+      to_target.norm() < kReverseReach &&
+      std::abs(model::normalize_angle(std::atan2(to_target.y(), to_target.x()) - pose.theta)) >
+          (reversing_ ? kReverseAngle - 0.3 : kReverseAngle);  // hysteresis: no dithering
+  if (reverse != reversing_) follower_.reset();
+  reversing_ = reverse;
+  if (reverse) {
+    // The follower drives the robot's back as its front: a pose turned half round, the
+    // translation negated.
+    const model::Pose2D back{pose.x, pose.y, model::normalize_angle(pose.theta + std::numbers::pi)};
+    out.command = follower_.step(back, {start, request.target}, path.empty() ? kPushScale : 1.0);
+    out.command.v = -out.command.v;
     return out;
   }
   if (path.empty() && request.push_when_blocked &&

@@ -53,6 +53,10 @@ struct NavigationRequest {
   // slowly, pushing through, instead of standing. For LeavePenaltyArea, where standing breaks
   // the 10-seconds rule.
   bool push_when_blocked = false;
+  // A target close behind the robot: back straight towards it instead of turning first. For
+  // LeavePenaltyArea: a player pinned by opponents often cannot turn, and its exit was behind
+  // it (match logs: it turned to and fro on the spot until the 10 seconds were over).
+  bool may_reverse = false;
 };
 
 struct NavigationStep {
@@ -86,6 +90,9 @@ class Navigator {
   NavigatorConfig config_;
   planning::Replanner replanner_;
   planning::PathFollower follower_;
+  // The last step backed (may_reverse). The follower ramps from its last command, which it
+  // keeps in the frame it drove in: on a change of direction it starts from rest.
+  bool reversing_ = false;
 };
 
 /// The team message that announces a step's path (nothing to send after a failure).
