@@ -12,6 +12,7 @@
 #include <csf/dsl/compiler.hpp>
 #include <csf/error.hpp>
 #include <csf/global_integration/status.hpp>
+#include <csf/match/rushers.hpp>
 #include <csf/model/all.hpp>
 #include <csf/planning/planner.hpp>
 #include <csf/plugin_loader.hpp>
@@ -20,8 +21,6 @@
 #include <csf/sim/sensors.hpp>
 #include <csf/sim/world.hpp>
 #include <csf/transport.hpp>
-#include <csf/match/rushers.hpp>
-
 
 namespace csf::match {
 

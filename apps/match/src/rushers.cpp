@@ -84,7 +84,8 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
       clock.entered_s = -1.0;
     } else {
       if (clock.entered_s < 0.0) clock.entered_s = now;
-      if (now - clock.entered_s > config_.area_limit_s) clock.rest_until_s = now + config_.area_rest_s;
+      if (now - clock.entered_s > config_.area_limit_s)
+        clock.rest_until_s = now + config_.area_rest_s;
     }
     if (now < clock.rest_until_s) {
       if (area) {

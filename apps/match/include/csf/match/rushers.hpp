@@ -45,7 +45,7 @@ class Rushers {
 
  private:
   struct AreaClock {
-    double entered_s = -1.0;  // World::time() the rusher entered a penalty area; < 0: outside
+    double entered_s = -1.0;     // World::time() the rusher entered a penalty area; < 0: outside
     double rest_until_s = -1.0;  // keeps out of the penalty areas until then
   };
   std::vector<int> robots_;
