@@ -8,7 +8,9 @@
 // Otherwise it first races to a point behind the ball, around the ball if it stands on the
 // wrong side, and around robots in its way (docs/skills_ball.md).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <csf/fields/geometry_goal.hpp>
@@ -35,6 +37,7 @@ constexpr double kBallBerth = 0.5;    // m, robot centre to ball centre
 constexpr double kRobotBerth = 0.15;  // m between the robots' circles on a detour
 constexpr double kTurnGain = 4.0;     // 1/s: a racing turn
 constexpr double kAreaGap = 0.3;      // m between the body's circle and the own penalty area
+constexpr double kStageGap = 0.05;    // m, the same for a staging point outside it
 
 enum class Play { offense, defense };
 
@@ -88,7 +91,11 @@ class BumpShoot final : public csf::Skill {
         return drive_to(s.self, detour(self, guard_point(ball), s.robots()), false);
       }
     }
-    if (!lined_up) waypoint = detour(self, on_field(staging_point(self, ball, hit)), s.robots());
+    if (!lined_up) {
+      Eigen::Vector2d stage = on_field(staging_point(self, ball, hit));
+      if constexpr (play == Play::defense) stage = keep_out_of_own_area(self, ball, hit, stage);
+      waypoint = detour(self, stage, s.robots());
+    }
     MotionCommand command = drive_to(s.self, waypoint, lined_up);
     const double heading_off = std::acos(std::clamp(bp::unit(s.self.theta).dot(hit), -1.0, 1.0));
     if (lined_up && heading_off <= align_ &&
@@ -132,6 +139,44 @@ class BumpShoot final : public csf::Skill {
     const double r = body_.radius();
     return {std::clamp(p.x(), area.x_min + r, area.x_max - r),
             std::clamp(p.y(), area.y_min + r, area.y_max - r)};
+  }
+
+  // Behind a ball just in front of the own penalty area the staging point is in the area: the
+  // defender went there, opponents pushed it deeper in and pinned it, and it broke the
+  // 10-seconds rule (23 of 51 violations in 10 full matches began so). A defender outside the
+  // area stages outside it: moved out by the nearest side that is not the goal line; if that
+  // brings it next to the ball, on its field side, it would push the ball towards the own goal,
+  // so it waits beside the ball instead until the ball comes out. One already in the area and
+  // behind the ball hits it away at once.
+  Eigen::Vector2d keep_out_of_own_area(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
+                                       const Eigen::Vector2d& hit,
+                                       const Eigen::Vector2d& stage) const {
+    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
+    if (a.contains(self, body_.radius())) return stage;
+    const Eigen::Vector2d out = out_of_own_area(stage);
+    if ((out - ball).norm() >= kBallBerth) return out;
+    const Eigen::Vector2d left{-hit.y(), hit.x()};
+    const double side = left.dot(self - ball) >= 0.0 ? 1.0 : -1.0;
+    return out_of_own_area(on_field(ball + side * kStageBack * left));
+  }
+
+  // The point nearest to `p` with the body's circle clear of the own penalty area, on the
+  // playing area (not through the goal line).
+  Eigen::Vector2d out_of_own_area(const Eigen::Vector2d& p) const {
+    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
+    const csf::sim::Rect play_area = field_.playing_area();
+    const double m = body_.radius() + kStageGap;
+    if (!a.contains(p, m)) return p;
+    const std::array<Eigen::Vector2d, 4> exits{
+        Eigen::Vector2d(a.x_max + m, p.y()), Eigen::Vector2d(a.x_min - m, p.y()),
+        Eigen::Vector2d(p.x(), a.y_max + m), Eigen::Vector2d(p.x(), a.y_min - m)};
+    Eigen::Vector2d best = p;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& e : exits) {
+      if (!play_area.contains(e, -body_.radius())) continue;
+      if ((e - p).norm() < best_d) best_d = (e - p).norm(), best = e;
+    }
+    return best;
   }
 
   // Behind a ball in the own penalty area the staging point is in the area too, often behind

@@ -136,6 +136,23 @@ TEST(BumpShootDefense, ABallInTheOwnPenaltyAreaIsLeftToTheKeeper) {
   EXPECT_LT(loop.ball->velocity().norm(), 1e-9);  // never touched
 }
 
+TEST(BumpShootDefense, BehindABallJustOutsideTheOwnPenaltyAreaItStaysOutOfTheArea) {
+  // The staging point behind a ball 0.4 m in front of the own area lies in the area; there
+  // opponents pushed the defender deeper in and it broke the 10-seconds rule (match logs). It
+  // keeps its body out of the area and does not push the ball towards its goal.
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  ClosedLoop loop{skill, {-1.8, 0.4, 3.0}, ScriptedBall({-3.1, 0.6})};
+  loop.run(80);
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(csf::sim::End::own);
+  double closest = 1e9;
+  for (const Pose2D& p : loop.poses) {
+    EXPECT_FALSE(area.contains(p.position(), 0.31)) << p.x << ", " << p.y;  // no part in it
+    closest = std::min(closest, std::hypot(p.x + 3.1, p.y - 0.6));
+  }
+  EXPECT_GE(loop.ball->velocity().x(), 0.0);  // not pushed towards the own goal
+  EXPECT_LT(closest, 0.8);                    // it did come to the ball, beside it
+}
+
 TEST(BumpShootDefense, WithoutABallItStops) {
   for (const char* name : {"BumpShootOffense", "BumpShootDefense"}) {
     ComponentHarness skill(plugin().registry(), name);

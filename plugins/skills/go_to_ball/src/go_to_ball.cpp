@@ -14,6 +14,7 @@
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
 #include <csf/skills/body.hpp>
+#include <csf/skills/field_scene.hpp>
 #include <csf/skills/navigator.hpp>
 #include <csf/skills/skill_parameters.hpp>
 #include <optional>
@@ -82,6 +83,7 @@ class GoToBall final : public csf::Skill {
     request.role = role.role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
+    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own));
     if (final_approach_) {
       // On the line: the last stretch is straight at the ball, which the plate faces; the ball is
       // no obstacle here. Facing the ball itself (not just the line) hands GetBall a ball

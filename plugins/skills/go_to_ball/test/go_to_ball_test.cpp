@@ -131,6 +131,28 @@ TEST(GoToBall, HonoursBehindBall) {
   expect_behind_ball_facing_it(run, ball, 1.0);
 }
 
+TEST(GoToBall, BehindABallAtTheOwnPenaltyAreaItStopsOutsideTheArea) {
+  // The spot behind the ball (towards the own goal) is in the own penalty area, the keeper's:
+  // a field player that went in was pushed deeper in by opponents and broke the 10-seconds
+  // rule (match logs). It waits by the ball, its circle clear of the area.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "GoToBall");
+  RoleState role;
+  role.role = Role::active;
+  skill.put(role);
+  skill.put(TeamPaths{});
+  const Eigen::Vector2d ball{-3.1, 0.3};
+  Pose2D pose{-1.5, 1.2, std::numbers::pi};
+  for (int k = 0; k < 120; ++k) {
+    skill.put(world_of(pose, 2, {}, {}, ball));
+    skill.tick();
+    pose = drive(pose, skill.get<MotionCommand>(), kPeriod);
+    const double dx = std::max(pose.x - -3.5, 0.0), dy = std::max(std::abs(pose.y) - 1.5, 0.0);
+    ASSERT_GE(std::hypot(dx, dy), 0.31) << "cycle " << k << " at " << pose.x << ", " << pose.y;
+  }
+  EXPECT_LT((pose.position() - ball).norm(), 0.7) << pose.x << ", " << pose.y;  // it waits by it
+}
+
 TEST(GoToBall, PlansAroundOpponentsOnTheWay) {
   std::vector<Pose2D> wall;
   for (double y = -1.8; y < 1.3; y += 0.6) wall.push_back({-0.5, y, 0.0});

@@ -7,6 +7,7 @@
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
+#include <csf/skills/field_scene.hpp>
 #include <csf/skills/navigator.hpp>
 #include <csf/skills/skill_parameters.hpp>
 #include <optional>
@@ -48,6 +49,7 @@ class GoToPos final : public csf::Skill {
     request.role = role.role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
+    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own));
     const auto step = navigator_->step(request);
     context.write<csf::model::MotionCommand>() = step.command;
     auto& outbox = context.write<csf::model::SkillOutbox>();

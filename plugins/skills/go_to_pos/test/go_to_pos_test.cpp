@@ -3,6 +3,7 @@
 // players — a lower-priority teammate crossing its path slows down instead of colliding.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -124,6 +125,39 @@ TEST(GoToPos, StartingCloserToAWallThanThePlannersCircleItStepsAwayAndArrives) {
   const Pose2D preferred{0.0, 0.0, 0.0};
   const Drive run = drive_alone({1.0, 2.5 - 0.28, 0.0}, Role::support, preferred, {}, 100);
   EXPECT_LT(distance(run.pose, preferred), 0.06);
+}
+
+// Whether the circle of a robot at `p` overlaps the own penalty area (x ≤ −3.5, |y| ≤ 1.5).
+bool in_own_area(const Pose2D& p) {
+  const double dx = std::max(p.x - -3.5, 0.0);
+  const double dy = std::max(std::abs(p.y) - 1.5, 0.0);
+  return std::hypot(dx, dy) < kRobotRadius;
+}
+
+TEST(GoToPos, KeepsOutOfTheOwnPenaltyArea) {
+  // A pose inside the own area (the keeper's): it stops at the area's edge, on its way there.
+  const Drive into = drive_alone({-2.0, 0.4, 0.0}, Role::strategic, {-4.0, 0.4, 0.0}, {}, 100);
+  EXPECT_FALSE(in_own_area(into.pose));
+  EXPECT_LT(into.pose.x, -3.5 + kRobotRadius + 0.15);  // as close as it may get
+  // A pose beside the area, behind it as seen from the robot: the way goes round the area.
+  const Pose2D beside{-4.0, 2.0, 0.0};
+  csf::skills::test::seed();
+  ComponentHarness skill(skill_plugin().registry(), "GoToPos");
+  skill.put(role_at(Role::support, beside));
+  skill.put(TeamPaths{});
+  Pose2D pose{-3.0, -1.0, std::numbers::pi / 2};
+  for (int k = 0; k < 150; ++k) {
+    skill.put(world_of(pose, 2, {}, {}));
+    skill.tick();
+    pose = drive(pose, skill.get<MotionCommand>(), kPeriod);
+    ASSERT_FALSE(in_own_area(pose)) << "cycle " << k << " at " << pose.x << ", " << pose.y;
+  }
+  EXPECT_LT(distance(pose, beside), 0.06);
+}
+
+TEST(GoToPos, StartingInTheOwnPenaltyAreaItLeavesItOnTheWay) {
+  const Drive run = drive_alone({-4.0, 0.0, 0.0}, Role::support, {-4.0, 2.0, 0.0}, {}, 120);
+  EXPECT_LT(distance(run.pose, {-4.0, 2.0, 0.0}), 0.06);
 }
 
 TEST(GoToPos, WithoutARoleItHoldsItsPlace) {

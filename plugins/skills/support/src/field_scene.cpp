@@ -27,4 +27,9 @@ planning::Scene world_scene(const sim::Field& field, const model::WorldModel& wo
   return scene;
 }
 
+planning::Block penalty_area_block(const sim::Field& field, sim::End end) {
+  const sim::Rect a = field.penalty_area(end);
+  return {{a.x_min, a.y_min}, {a.x_max, a.y_max}};
+}
+
 }  // namespace csf::skills

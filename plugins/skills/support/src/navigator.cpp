@@ -116,6 +116,7 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
   planning::Scene scene = world_scene(*request.field, world, options);
   scene.obstacles.insert(scene.obstacles.end(), request.extra_obstacles.begin(),
                          request.extra_obstacles.end());
+  scene.walls.insert(scene.walls.end(), request.keep_out.begin(), request.keep_out.end());
   // Discs the robot overlaps: it cannot be inside them, so the estimate is off or they touch;
   // keeping them would make every start invalid and the robot would never move away.
   const double clearance = config_.planner.robot_radius + config_.planner.safety_margin;

@@ -24,4 +24,7 @@ planning::Scene field_scene(const sim::Field& field);
 planning::Scene world_scene(const sim::Field& field, const model::WorldModel& world,
                             const SceneOptions& options = {});
 
+/// A penalty area as a block to keep out of (NavigationRequest::keep_out).
+planning::Block penalty_area_block(const sim::Field& field, sim::End end);
+
 }  // namespace csf::skills

@@ -57,6 +57,11 @@ struct NavigationRequest {
   // LeavePenaltyArea: a player pinned by opponents often cannot turn, and its exit was behind
   // it (match logs: it turned to and fro on the spot until the 10 seconds were over).
   bool may_reverse = false;
+  // Regions the robot's circle keeps out of, planned around like walls (GoToPos, GoToBall: the
+  // own penalty area, which is the keeper's; field players that went in were pushed deeper in
+  // by opponents and broke the 10-seconds rule). A target inside one is replaced by the nearest
+  // point outside on the way back to the robot; a robot that starts in one steps out first.
+  std::vector<planning::Block> keep_out;
 };
 
 struct NavigationStep {
