@@ -95,6 +95,12 @@ class BumpShoot final : public csf::Skill {
       Eigen::Vector2d stage = on_field(staging_point(self, ball, hit));
       if constexpr (play == Play::defense) stage = keep_out_of_own_area(self, ball, hit, stage);
       waypoint = detour(self, stage, s.robots());
+      // The detour round a robot and the straight way to it keep out of the area too.
+      if constexpr (play == Play::defense) {
+        const bool outside =
+            !field_.penalty_area(csf::sim::End::own).contains(self, body_.radius());
+        if (outside) waypoint = around_own_area(self, out_of_own_area(waypoint));
+      }
     }
     MotionCommand command = drive_to(s.self, waypoint, lined_up);
     const double heading_off = std::acos(std::clamp(bp::unit(s.self.theta).dot(hit), -1.0, 1.0));
@@ -158,6 +164,25 @@ class BumpShoot final : public csf::Skill {
     const Eigen::Vector2d left{-hit.y(), hit.x()};
     const double side = left.dot(self - ball) >= 0.0 ? 1.0 : -1.0;
     return out_of_own_area(on_field(ball + side * kStageBack * left));
+  }
+
+  // A staging point beside the own penalty area (behind a ball in the corner by the goal line)
+  // has the straight way there through the area: then the way goes first to the area's front
+  // corner on that side (match logs: 4 of 17 violations that began in BumpShootDefense).
+  Eigen::Vector2d around_own_area(const Eigen::Vector2d& self, const Eigen::Vector2d& to) const {
+    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
+    const double m = body_.radius() + kStageGap;
+    if (a.contains(self, m)) return to;
+    constexpr int kSamples = 20;
+    bool crosses = false;
+    for (int k = 1; k < kSamples && !crosses; ++k) {
+      crosses = a.contains(self + (to - self) * (k / static_cast<double>(kSamples)), m);
+    }
+    if (!crosses) return to;
+    const bool front_is_max = a.x_max < field_.playing_area().x_max;  // the field side
+    const double x = front_is_max ? a.x_max + m : a.x_min - m;
+    const double y = to.y() >= a.centre().y() ? a.y_max + m : a.y_min - m;
+    return {x, y};
   }
 
   // The point nearest to `p` with the body's circle clear of the own penalty area, on the

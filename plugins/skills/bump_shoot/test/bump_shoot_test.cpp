@@ -153,6 +153,21 @@ TEST(BumpShootDefense, BehindABallJustOutsideTheOwnPenaltyAreaItStaysOutOfTheAre
   EXPECT_LT(closest, 0.8);                    // it did come to the ball, beside it
 }
 
+TEST(BumpShootDefense, ToABallInTheCornerByTheOwnGoalLineItGoesRoundThePenaltyArea) {
+  // The ball beside the area (|y| > 1.5) at the goal line: the staging point is beside the area
+  // too, and the straight way there from in front of the goal crosses the area.
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  ClosedLoop loop{skill, {-2.9, 0.0, 3.0}, ScriptedBall({-4.35, 2.3})};
+  loop.run(100);
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(csf::sim::End::own);
+  double closest = 1e9;
+  for (const Pose2D& p : loop.poses) {
+    EXPECT_FALSE(area.contains(p.position(), 0.31)) << p.x << ", " << p.y;  // no part in it
+    closest = std::min(closest, std::hypot(p.x + 4.35, p.y - 2.3));
+  }
+  EXPECT_LT(closest, 0.6);  // it got to the ball
+}
+
 TEST(BumpShootDefense, WithoutABallItStops) {
   for (const char* name : {"BumpShootOffense", "BumpShootDefense"}) {
     ComponentHarness skill(plugin().registry(), name);
