@@ -97,8 +97,7 @@ class BumpShoot final : public csf::Skill {
       waypoint = detour(self, stage, s.robots());
       // The detour round a robot and the straight way to it keep out of the area too.
       if constexpr (play == Play::defense) {
-        const bool outside =
-            !field_.penalty_area(csf::sim::End::own).contains(self, body_.radius());
+        const bool outside = !field_.penalty_area(csf::sim::End::own).contains(self);
         if (outside) waypoint = around_own_area(self, out_of_own_area(waypoint));
       }
     }
@@ -152,13 +151,14 @@ class BumpShoot final : public csf::Skill {
   // 10-seconds rule (23 of 51 violations in 10 full matches began so). A defender outside the
   // area stages outside it: moved out by the nearest side that is not the goal line; if that
   // brings it next to the ball, on its field side, it would push the ball towards the own goal,
-  // so it waits beside the ball instead until the ball comes out. One already in the area and
-  // behind the ball hits it away at once.
+  // so it waits beside the ball instead until the ball comes out. One with its centre already
+  // in the area and behind the ball hits it away at once; one only overlapping the edge (often
+  // pushed there) gets out.
   Eigen::Vector2d keep_out_of_own_area(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
                                        const Eigen::Vector2d& hit,
                                        const Eigen::Vector2d& stage) const {
     const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
-    if (a.contains(self, body_.radius())) return stage;
+    if (a.contains(self)) return stage;
     const Eigen::Vector2d out = out_of_own_area(stage);
     if ((out - ball).norm() >= kBallBerth) return out;
     const Eigen::Vector2d left{-hit.y(), hit.x()};

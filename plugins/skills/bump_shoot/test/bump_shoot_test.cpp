@@ -168,6 +168,18 @@ TEST(BumpShootDefense, ToABallInTheCornerByTheOwnGoalLineItGoesRoundThePenaltyAr
   EXPECT_LT(closest, 0.6);  // it got to the ball
 }
 
+TEST(BumpShootDefense, OverlappingTheOwnPenaltyAreasEdgeItGetsOutRatherThanIn) {
+  // Centre outside the area, the body over its edge (often pushed there): the staging point
+  // behind the ball lies in the area, but it moves out, beside the ball.
+  ComponentHarness skill(plugin().registry(), "BumpShootDefense");
+  ClosedLoop loop{skill, {-3.35, 0.3, -1.57}, ScriptedBall({-3.0, -0.6})};
+  loop.run(30);
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(csf::sim::End::own);
+  for (const Pose2D& p : loop.poses)
+    EXPECT_FALSE(area.contains(p.position())) << p.x << ", " << p.y;
+  EXPECT_FALSE(area.contains(loop.pose.position(), 0.31)) << loop.pose.x << ", " << loop.pose.y;
+}
+
 TEST(BumpShootDefense, WithoutABallItStops) {
   for (const char* name : {"BumpShootOffense", "BumpShootDefense"}) {
     ComponentHarness skill(plugin().registry(), name);
