@@ -145,6 +145,27 @@ TEST(GoalieIntercept, BlendsBlockAndInterceptByTheBallsSpeedTowardsTheGoal) {
   EXPECT_GT(std::abs(blocking - crossing), 0.3);                 // the test can tell them apart
 }
 
+TEST(GoalieIntercept, TrustsTheCrossingAsFarAsTheBallTracksHeading) {
+  // A fast ball (1.5 m/s towards the goal) whose track is fresh: its heading not learnt yet
+  // (σθ 1.3 rad, as the ball filter starts a track). The keeper stays near the block point
+  // rather than running to a crossing the heading does not support; with a settled track
+  // (σθ = shot_spread = 0.3 rad) it goes half-way.
+  const Vector2d at(-3.7, 0.6), direction = Vector2d(-1.0, -1.5).normalized();
+  const double crossing = 0.6 - 1.5 * (goal().line_x - at.x()) / -1.0;
+  const double blocking = block_y(goal(), at);
+  auto settle = [&](double sigma_heading) {
+    const Ball ball{at, direction * 1.5 / -direction.x()};
+    auto world = [&](int, const Pose2D& keeper) {
+      WorldModel w = keeper_world(keeper, ball);
+      w.ball->track.covariance(2, 2) = sigma_heading * sigma_heading;
+      return w;
+    };
+    return run("GoalieIntercept", on_line(0.3), world, 40, {}, {.max_speed = 1.5}).pose.y;
+  };
+  EXPECT_NEAR(settle(1.3), blocking + 0.05 * (crossing - blocking), 0.01);
+  EXPECT_NEAR(settle(0.3), 0.5 * (blocking + crossing), 0.01);
+}
+
 TEST(GoalieIntercept, NeverLeavesItsBandNorTurnsAwayFromTheLine) {
   // Eight shots from all over the own half, 2.5 s each, one after another.
   const std::vector<std::pair<Vector2d, Vector2d>> shots = {

@@ -65,6 +65,9 @@ struct Ball {
 /// An opponent: its pose (θ its heading).
 using Opponent = Pose2D;
 
+/// The heading uncertainty of a ball track that has followed the ball for a while (rad).
+constexpr double kBallHeadingSigma = 0.02;
+
 /// The keeper's world: itself at `keeper`, optionally the ball (with its velocity in the track's
 /// θ and v) and opponents.
 inline WorldModel keeper_world(const Pose2D& keeper, const std::optional<Ball>& ball,
@@ -75,6 +78,7 @@ inline WorldModel keeper_world(const Pose2D& keeper, const std::optional<Ball>& 
                                                  model::ObjectIdentity::ball);
     t.state(2) = std::atan2(ball->velocity.y(), ball->velocity.x());
     t.state(3) = ball->velocity.norm();
+    t.covariance(2, 2) = kBallHeadingSigma * kBallHeadingSigma;
     w.ball = model::BallEstimate{t};
   }
   return w;
