@@ -22,6 +22,7 @@
 #include <csf/skills/ball_play/situation.hpp>
 #include <csf/skills/ball_play/steering.hpp>
 #include <csf/skills/body.hpp>
+#include <csf/skills/field_scene.hpp>
 #include <csf/skills/skill_parameters.hpp>
 
 namespace {
@@ -170,15 +171,19 @@ class BumpShoot final : public csf::Skill {
   // has the straight way there through the area: then the way goes first to the area's front
   // corner on that side (match logs: 4 of 17 violations that began in BumpShootDefense).
   Eigen::Vector2d around_own_area(const Eigen::Vector2d& self, const Eigen::Vector2d& to) const {
-    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
-    const double m = body_.radius() + kStageGap;
-    if (a.contains(self, m)) return to;
+    // The way crosses when the body's circle would overlap the area itself on it; the corner
+    // is that of the keep-out area, with the gap.
+    const csf::sim::Rect area = field_.penalty_area(csf::sim::End::own);
+    if (area.contains(self, body_.radius())) return to;
     constexpr int kSamples = 20;
     bool crosses = false;
     for (int k = 1; k < kSamples && !crosses; ++k) {
-      crosses = a.contains(self + (to - self) * (k / static_cast<double>(kSamples)), m);
+      crosses =
+          area.contains(self + (to - self) * (k / static_cast<double>(kSamples)), body_.radius());
     }
     if (!crosses) return to;
+    const csf::sim::Rect a = keep_out_area();
+    const double m = body_.radius() + kStageGap;
     const bool front_is_max = a.x_max < field_.playing_area().x_max;  // the field side
     const double x = front_is_max ? a.x_max + m : a.x_min - m;
     const double y = to.y() >= a.centre().y() ? a.y_max + m : a.y_min - m;
@@ -188,7 +193,7 @@ class BumpShoot final : public csf::Skill {
   // The point nearest to `p` with the body's circle clear of the own penalty area, on the
   // playing area (not through the goal line).
   Eigen::Vector2d out_of_own_area(const Eigen::Vector2d& p) const {
-    const csf::sim::Rect a = field_.penalty_area(csf::sim::End::own);
+    const csf::sim::Rect a = keep_out_area();
     const csf::sim::Rect play_area = field_.playing_area();
     const double m = body_.radius() + kStageGap;
     if (!a.contains(p, m)) return p;
@@ -202,6 +207,14 @@ class BumpShoot final : public csf::Skill {
       if ((e - p).norm() < best_d) best_d = (e - p).norm(), best = e;
     }
     return best;
+  }
+
+  // The own penalty area with its front moved kOwnPenaltyAreaGap towards the field, as GoToPos
+  // and GoToBall keep out of it.
+  csf::sim::Rect keep_out_area() const {
+    const auto b = csf::skills::penalty_area_block(field_, csf::sim::End::own,
+                                                   csf::skills::kOwnPenaltyAreaGap);
+    return {b.min.x(), b.min.y(), b.max.x(), b.max.y()};
   }
 
   // Behind a ball in the own penalty area the staging point is in the area too, often behind

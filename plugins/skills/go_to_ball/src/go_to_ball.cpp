@@ -83,7 +83,8 @@ class GoToBall final : public csf::Skill {
     request.role = role.role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
-    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own));
+    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own,
+                                                               csf::skills::kOwnPenaltyAreaGap));
     if (final_approach_) {
       // On the line: the last stretch is straight at the ball, which the plate faces; the ball is
       // no obstacle here. Facing the ball itself (not just the line) hands GetBall a ball

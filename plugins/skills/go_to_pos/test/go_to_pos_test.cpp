@@ -138,7 +138,8 @@ TEST(GoToPos, KeepsOutOfTheOwnPenaltyArea) {
   // A pose inside the own area (the keeper's): it stops at the area's edge, on its way there.
   const Drive into = drive_alone({-2.0, 0.4, 0.0}, Role::strategic, {-4.0, 0.4, 0.0}, {}, 100);
   EXPECT_FALSE(in_own_area(into.pose));
-  EXPECT_LT(into.pose.x, -3.5 + kRobotRadius + 0.15);  // as close as it may get
+  // As close as it may get: the circle 0.15 m clear of the front (kOwnPenaltyAreaGap).
+  EXPECT_LT(into.pose.x, -3.5 + 0.15 + kRobotRadius + 0.15);
   // A pose beside the area, behind it as seen from the robot: the way goes round the area.
   const Pose2D beside{-4.0, 2.0, 0.0};
   csf::skills::test::seed();

@@ -27,9 +27,15 @@ planning::Scene world_scene(const sim::Field& field, const model::WorldModel& wo
   return scene;
 }
 
-planning::Block penalty_area_block(const sim::Field& field, sim::End end) {
+planning::Block penalty_area_block(const sim::Field& field, sim::End end, double front_margin) {
   const sim::Rect a = field.penalty_area(end);
-  return {{a.x_min, a.y_min}, {a.x_max, a.y_max}};
+  planning::Block b{{a.x_min, a.y_min}, {a.x_max, a.y_max}};
+  if (a.centre().x() < 0.0) {
+    b.max.x() += front_margin;
+  } else {
+    b.min.x() -= front_margin;
+  }
+  return b;
 }
 
 }  // namespace csf::skills

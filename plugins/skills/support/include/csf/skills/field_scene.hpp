@@ -24,7 +24,15 @@ planning::Scene field_scene(const sim::Field& field);
 planning::Scene world_scene(const sim::Field& field, const model::WorldModel& world,
                             const SceneOptions& options = {});
 
-/// A penalty area as a block to keep out of (NavigationRequest::keep_out).
-planning::Block penalty_area_block(const sim::Field& field, sim::End end);
+/// A penalty area as a block to keep out of (NavigationRequest::keep_out), its front (the side
+/// facing the field's centre) moved `front_margin` towards the centre.
+planning::Block penalty_area_block(const sim::Field& field, sim::End end,
+                                   double front_margin = 0.0);
+
+/// The gap field players keep between their circle and the own penalty area's front (m). At the
+/// very edge the least push by an opponent puts the body in, and the 10 seconds start (match
+/// logs: most violations began at a player standing on the front edge, pushed in from the
+/// field). The sides keep no gap: beside the area the field is only 1 m wide.
+inline constexpr double kOwnPenaltyAreaGap = 0.15;
 
 }  // namespace csf::skills
