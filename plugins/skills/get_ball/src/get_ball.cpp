@@ -5,10 +5,13 @@
 // (docs/skills_approach.md).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csf/model/motion.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
 #include <csf/skills/body.hpp>
+#include <csf/skills/field_scene.hpp>
+#include <csf/skills/skill_parameters.hpp>
 #include <vector>
 
 #include "approach_steering.hpp"
@@ -21,8 +24,9 @@ using csf::model::MotionCommand;
 class GetBall final : public csf::Skill {
  public:
   static csf::ComponentSpec describe() {
-    return csf::ComponentSpec("GetBall", csf::ComponentKind::skill)
-        .summary("Approaches the ball reactively until it is between the flippers")
+    csf::ComponentSpec spec("GetBall", csf::ComponentKind::skill);
+    csf::skills::declare_field_parameter(spec);
+    return spec.summary("Approaches the ball reactively until it is between the flippers")
         .parameter(csf::ParameterSpec::real("approach_speed", 0.6, "m/s",
                                             "translational speed far from the ball")
                        .range(0.1, 1.5))
@@ -35,6 +39,7 @@ class GetBall final : public csf::Skill {
   }
 
   void configure(const csf::Parameters& p) override {
+    field_ = csf::skills::field_of(p);
     steering_.approach_speed = p.real("approach_speed");
     steering_.avoid_distance = p.real("avoid_distance");
   }
@@ -60,6 +65,7 @@ class GetBall final : public csf::Skill {
         command.flippers = Flippers::closed;
       } else {
         command = csf::skills::get_ball::steer(steering_, pose, ball, other_robots(world));
+        if (keepers_ball(pose, ball, command)) command.v = 0.0;
       }
     }
     last_ = within_acceleration(command, std::chrono::duration<double>(context.period()).count());
@@ -68,8 +74,27 @@ class GetBall final : public csf::Skill {
 
  private:
   static constexpr double kHoldTolerance = 0.03;          // m
+  static constexpr double kLookAhead = 0.2;               // s, of driving on before the edge
   static constexpr double kMaxAcceleration = 1.5;         // m/s², the drive's (csf::sim)
   static constexpr double kMaxAngularAcceleration = 6.0;  // rad/s²
+
+  // A ball in the own penalty area is the keeper's: a field player from outside waits at the
+  // area's edge (its circle kOwnPenaltyAreaGap clear of the front, as GoToPos and GoToBall keep
+  // out) instead of following the ball in, where opponents pushed players deeper in until the
+  // 10 seconds were over (match logs). It still turns to the ball. One already in the area
+  // (its centre) gets the ball out.
+  bool keepers_ball(const csf::model::Pose2D& pose, const Eigen::Vector2d& ball,
+                    const MotionCommand& command) const {
+    const csf::sim::Rect area = field_.penalty_area(csf::sim::End::own);
+    if (command.v <= 0.0 || !area.contains(ball) || area.contains(pose.position())) return false;
+    const auto b = csf::skills::penalty_area_block(field_, csf::sim::End::own,
+                                                   csf::skills::kOwnPenaltyAreaGap);
+    const csf::sim::Rect keep_out{b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+    const Eigen::Vector2d next =
+        pose.position() +
+        kLookAhead * command.v * Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta));
+    return keep_out.contains(next, steering_.body.radius());
+  }
 
   static std::vector<Eigen::Vector2d> other_robots(const csf::model::WorldModel& world) {
     std::vector<Eigen::Vector2d> robots;
@@ -90,6 +115,7 @@ class GetBall final : public csf::Skill {
   }
 
   csf::skills::get_ball::SteeringConfig steering_;
+  csf::sim::Field field_;
   MotionCommand last_;
   bool holding_ = false;
 };

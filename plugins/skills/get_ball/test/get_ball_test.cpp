@@ -122,6 +122,19 @@ TEST(GetBall, CatchesABallJustOutsideTheMouth) {
   expect_caught(capture({0.0, 0.0, 0.0}, {0.33, 0.2}), 60);
 }
 
+TEST(GetBall, ABallInTheOwnPenaltyAreaIsTheKeepersItWaitsAtTheEdge) {
+  // Own area: x in [−4.5, −3.5]; the circle keeps 0.15 m clear of its front.
+  const Capture from_outside = capture({-2.6, 0.2, kPi}, {-3.8, 0.2}, {}, {}, 60);
+  EXPECT_LT(from_outside.cycles_to_mouth, 0);
+  EXPECT_GE(from_outside.pose.x, -3.5 + 0.15 + kRobotRadius - 0.02);
+  EXPECT_LT(from_outside.pose.x, -3.5 + 0.15 + kRobotRadius + 0.25);  // it did come to the edge
+  // One already in the area (its centre) takes the ball.
+  const Capture from_inside = capture({-3.55, 0.2, kPi}, {-4.0, 0.2}, {}, {}, 60);
+  EXPECT_GT(from_inside.cycles_to_mouth, 0);
+  // A ball outside the area it takes as ever.
+  expect_caught(capture({-1.8, 0.2, kPi}, {-3.0, 0.2}), 60);
+}
+
 TEST(GetBall, DrivesAroundAnOpponentInTheWay) {
   const std::vector<Pose2D> opponent{{0.0, 0.05, kPi}};
   const Capture run = capture({-1.5, 0.0, 0.0}, {1.2, 0.0}, opponent);
