@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -106,6 +108,22 @@ Field Field::of_rules(std::string_view year) {
 
 Rect Field::playing_area() const {
   return {-half_length(), -half_width(), half_length(), half_width()};
+}
+
+Eigen::Vector2d nearest_exit(const Field& field, const Rect& area, double margin, double inset,
+                             const Eigen::Vector2d& p) {
+  if (!area.contains(p, margin)) return p;
+  const std::array<Eigen::Vector2d, 4> exits{
+      Eigen::Vector2d(area.x_max + margin, p.y()), Eigen::Vector2d(area.x_min - margin, p.y()),
+      Eigen::Vector2d(p.x(), area.y_max + margin), Eigen::Vector2d(p.x(), area.y_min - margin)};
+  const Rect reachable = field.playing_area();
+  Eigen::Vector2d best = p;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& e : exits) {
+    if (!reachable.contains(e, -inset)) continue;
+    if ((e - p).norm() < best_distance) best_distance = (e - p).norm(), best = e;
+  }
+  return best;
 }
 
 Rect Field::outer_bounds() const {

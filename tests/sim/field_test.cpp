@@ -234,6 +234,25 @@ TEST(Field, ScenarioFilesRemovePoles) {
             std::string::npos);
 }
 
+TEST(NearestExit, LeavesAPenaltyAreaByTheNearestSideButNeverThroughTheGoalLine) {
+  const Field f = Field::rules_2001();
+  const csf::sim::Rect own = f.penalty_area(End::own);  // x in [−4.5, −3.5], |y| ≤ 1.5
+  // Deep by the goal line: the goal-line side is nearest but off the field; the front wins.
+  const Eigen::Vector2d deep = csf::sim::nearest_exit(f, own, 0.3, 0.3, {-4.4, 0.0});
+  EXPECT_NEAR(deep.x(), -3.2, 1e-12);
+  EXPECT_NEAR(deep.y(), 0.0, 1e-12);
+  // Near the +y side: out sideways.
+  const Eigen::Vector2d side = csf::sim::nearest_exit(f, own, 0.3, 0.3, {-4.0, 1.4});
+  EXPECT_NEAR(side.x(), -4.0, 1e-12);
+  EXPECT_NEAR(side.y(), 1.8, 1e-12);
+  // Outside the grown area already: unchanged.
+  const Eigen::Vector2d out = csf::sim::nearest_exit(f, own, 0.3, 0.3, {-3.0, 0.2});
+  EXPECT_EQ(out, Eigen::Vector2d(-3.0, 0.2));
+  // An inset that leaves no side on the field: unchanged too.
+  const Eigen::Vector2d none = csf::sim::nearest_exit(f, own, 0.3, 5.0, {-4.0, 0.0});
+  EXPECT_EQ(none, Eigen::Vector2d(-4.0, 0.0));
+}
+
 }  // namespace
 
 TEST(FieldOfRules, NamesTheYearsAndRefusesOthers) {

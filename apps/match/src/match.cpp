@@ -88,7 +88,6 @@ struct Match::Impl {
   FreiburgTeam own;
   std::optional<FreiburgTeam> second;  // opponent "freiburg"
   std::optional<sim::Referee> referee;
-  std::vector<int> rushers;    // robot indices
   std::vector<int> opponents;  // robot indices of Team::opponent (rushers or the second team)
   std::optional<Rushers> rusher_team;  // their controller, with --opponent rushers
   Eigen::Vector2d ball_at_sensing = Eigen::Vector2d::Zero();
@@ -129,16 +128,18 @@ void Match::Impl::build() {
   add_robots(config, own);
   if (options.opponent == "rushers") {
     for (int i = 0; i < kTeamSize; ++i) {
+      opponents.push_back(static_cast<int>(config.robots.size()));
       sim::RobotConfig r;
       r.name = fmt::format("rusher-{}", i + 1);
       r.team = sim::Team::opponent;
       r.drive = sim::Drive::omnidirectional;
       r.limits.max_speed = options.rusher_speed;
       r.pose = {1.0 + 0.8 * i, 1.8, std::numbers::pi};
-      rushers.push_back(static_cast<int>(config.robots.size()));
       config.robots.push_back(r);
     }
-    opponents = rushers;
+    RusherConfig rc;
+    rc.speed = options.rusher_speed;
+    rusher_team.emplace(opponents, rc);
   } else if (options.opponent == "freiburg") {
     FreiburgTeam& b = second.emplace();
     b.side = sim::Team::opponent;
@@ -147,11 +148,6 @@ void Match::Impl::build() {
     b.frame = sim::FieldFrame::mirrored();
     add_robots(config, b);
     for (int i = 0; i < kTeamSize; ++i) opponents.push_back(b.first_robot + i);
-  }
-  if (!rushers.empty()) {
-    RusherConfig rc;
-    rc.speed = options.rusher_speed;
-    rusher_team.emplace(rushers, rc);
   }
   world.emplace(config);
   sim::RefereeConfig rules;
@@ -262,8 +258,8 @@ bool Match::step() {
   // The opponents act on the world as it is now; the own players sense it in run_cycle().
   if (m.rusher_team) {
     const auto commands = m.rusher_team->commands(*m.world);
-    for (std::size_t k = 0; k < m.rushers.size(); ++k)
-      m.world->set_command(m.rushers[k], commands[k]);
+    const std::vector<int>& robots = m.rusher_team->robots();
+    for (std::size_t k = 0; k < robots.size(); ++k) m.world->set_command(robots[k], commands[k]);
   }
   std::vector<model::Pose2D> sensed;
   for (int r = 0; r < m.world->robot_count(); ++r) sensed.push_back(m.world->robot(r).pose);

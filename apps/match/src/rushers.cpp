@@ -2,9 +2,7 @@
 #include <csf/match/rushers.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <utility>
 
@@ -12,24 +10,7 @@ namespace csf::match {
 
 namespace {
 
-// The point nearest to `q` outside `area` grown by `margin`, on the playable field (the side
-// of a penalty area on the goal line is not an exit). `q` itself when it is outside already.
-Eigen::Vector2d outside(const sim::Rect& area, double margin, const sim::Field& field,
-                        const Eigen::Vector2d& q) {
-  if (!area.contains(q, margin)) return q;
-  const double e = margin + 0.05;
-  const std::array<Eigen::Vector2d, 4> exits{
-      Eigen::Vector2d(area.x_max + e, q.y()), Eigen::Vector2d(area.x_min - e, q.y()),
-      Eigen::Vector2d(q.x(), area.y_max + e), Eigen::Vector2d(q.x(), area.y_min - e)};
-  const double reach_x = field.half_length() - 0.3, reach_y = field.half_width() - 0.3;
-  Eigen::Vector2d best = q;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& x : exits) {
-    if (std::abs(x.x()) > reach_x || std::abs(x.y()) > reach_y) continue;
-    if ((x - q).norm() < best_d) best_d = (x - q).norm(), best = x;
-  }
-  return best;
-}
+constexpr double kReach = 0.3;  // m: a rusher's centre keeps this far inside the lines
 
 }  // namespace
 
@@ -53,8 +34,8 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     // spot behind the wall, where no robot can stand; then the rusher goes straight at the ball
     // and knocks it out along the wall.
     const Eigen::Vector2d wanted = ball - config_.behind_ball * to_goal;
-    const double reach_x = field.half_length() - 0.3;
-    const double reach_y = field.half_width() - 0.3;
+    const double reach_x = field.half_length() - kReach;
+    const double reach_y = field.half_width() - kReach;
     const Eigen::Vector2d spot(std::clamp(wanted.x(), -reach_x, reach_x),
                                std::clamp(wanted.y(), -reach_y, reach_y));
     const bool spot_unreachable = (spot - wanted).norm() > 0.1;
@@ -88,11 +69,16 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
         clock.rest_until_s = now + config_.area_rest_s;
     }
     if (now < clock.rest_until_s) {
+      // Out by the nearest side that is not a goal line, 5 cm beyond the body's reach; a
+      // target outside the reach already stays.
+      const auto way_out = [&](const sim::Rect& a, const Eigen::Vector2d& q) {
+        return a.contains(q, body) ? sim::nearest_exit(field, a, body + 0.05, kReach, q) : q;
+      };
       if (area) {
-        target = outside(*area, body, field, p);  // out by the nearest side
+        target = way_out(*area, p);
       } else {
         for (const sim::End end : {sim::End::own, sim::End::opponent}) {
-          target = outside(field.penalty_area(end), body, field, target);  // wait at the edge
+          target = way_out(field.penalty_area(end), target);  // wait at the edge
         }
       }
     }

@@ -8,9 +8,7 @@
 // Otherwise it first races to a point behind the ball, around the ball if it stands on the
 // wrong side, and around robots in its way (docs/skills_ball.md).
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <csf/fields/geometry_goal.hpp>
@@ -182,7 +180,7 @@ class BumpShoot final : public csf::Skill {
           area.contains(self + (to - self) * (k / static_cast<double>(kSamples)), body_.radius());
     }
     if (!crosses) return to;
-    const csf::sim::Rect a = keep_out_area();
+    const csf::sim::Rect a = csf::skills::own_keep_out_area(field_);
     const double m = body_.radius() + kStageGap;
     const bool front_is_max = a.x_max < field_.playing_area().x_max;  // the field side
     const double x = front_is_max ? a.x_max + m : a.x_min - m;
@@ -190,31 +188,11 @@ class BumpShoot final : public csf::Skill {
     return {x, y};
   }
 
-  // The point nearest to `p` with the body's circle clear of the own penalty area, on the
-  // playing area (not through the goal line).
+  // The point nearest to `p` with the body's circle clear of the keep-out area, on the playing
+  // area (not through the goal line).
   Eigen::Vector2d out_of_own_area(const Eigen::Vector2d& p) const {
-    const csf::sim::Rect a = keep_out_area();
-    const csf::sim::Rect play_area = field_.playing_area();
-    const double m = body_.radius() + kStageGap;
-    if (!a.contains(p, m)) return p;
-    const std::array<Eigen::Vector2d, 4> exits{
-        Eigen::Vector2d(a.x_max + m, p.y()), Eigen::Vector2d(a.x_min - m, p.y()),
-        Eigen::Vector2d(p.x(), a.y_max + m), Eigen::Vector2d(p.x(), a.y_min - m)};
-    Eigen::Vector2d best = p;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector2d& e : exits) {
-      if (!play_area.contains(e, -body_.radius())) continue;
-      if ((e - p).norm() < best_d) best_d = (e - p).norm(), best = e;
-    }
-    return best;
-  }
-
-  // The own penalty area with its front moved kOwnPenaltyAreaGap towards the field, as GoToPos
-  // and GoToBall keep out of it.
-  csf::sim::Rect keep_out_area() const {
-    const auto b = csf::skills::penalty_area_block(field_, csf::sim::End::own,
-                                                   csf::skills::kOwnPenaltyAreaGap);
-    return {b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+    return csf::sim::nearest_exit(field_, csf::skills::own_keep_out_area(field_),
+                                  body_.radius() + kStageGap, body_.radius(), p);
   }
 
   // Behind a ball in the own penalty area the staging point is in the area too, often behind

@@ -87,9 +87,7 @@ class GetBall final : public csf::Skill {
                     const MotionCommand& command) const {
     const csf::sim::Rect area = field_.penalty_area(csf::sim::End::own);
     if (command.v <= 0.0 || !area.contains(ball) || area.contains(pose.position())) return false;
-    const auto b = csf::skills::penalty_area_block(field_, csf::sim::End::own,
-                                                   csf::skills::kOwnPenaltyAreaGap);
-    const csf::sim::Rect keep_out{b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+    const csf::sim::Rect keep_out = csf::skills::own_keep_out_area(field_);
     const Eigen::Vector2d next =
         pose.position() +
         kLookAhead * command.v * Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta));

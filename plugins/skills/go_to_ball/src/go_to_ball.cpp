@@ -83,8 +83,7 @@ class GoToBall final : public csf::Skill {
     request.role = role.role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
-    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own,
-                                                               csf::skills::kOwnPenaltyAreaGap));
+    request.keep_out.push_back(csf::skills::block_of(csf::skills::own_keep_out_area(field_)));
     if (final_approach_) {
       // On the line: the last stretch is straight at the ball, which the plate faces; the ball is
       // no obstacle here. Facing the ball itself (not just the line) hands GetBall a ball

@@ -49,8 +49,7 @@ class GoToPos final : public csf::Skill {
     request.role = role.role;
     request.teammates = &context.read<csf::model::TeamPaths>();
     request.now = context.now();
-    request.keep_out.push_back(csf::skills::penalty_area_block(field_, csf::sim::End::own,
-                                                               csf::skills::kOwnPenaltyAreaGap));
+    request.keep_out.push_back(csf::skills::block_of(csf::skills::own_keep_out_area(field_)));
     const auto step = navigator_->step(request);
     context.write<csf::model::MotionCommand>() = step.command;
     auto& outbox = context.write<csf::model::SkillOutbox>();

@@ -5,11 +5,8 @@ namespace csf::skills {
 
 planning::Scene field_scene(const sim::Field& field) {
   planning::Scene scene;
-  const sim::Rect r = field.outer_bounds();
-  scene.bounds = {{r.x_min, r.y_min}, {r.x_max, r.y_max}};
-  for (const sim::Rect& w : field.wall_blocks()) {
-    scene.walls.push_back({{w.x_min, w.y_min}, {w.x_max, w.y_max}});
-  }
+  scene.bounds = block_of(field.outer_bounds());
+  for (const sim::Rect& w : field.wall_blocks()) scene.walls.push_back(block_of(w));
   for (const sim::Pole& p : field.poles()) scene.obstacles.push_back({p.centre, p.radius});
   return scene;
 }
@@ -27,15 +24,22 @@ planning::Scene world_scene(const sim::Field& field, const model::WorldModel& wo
   return scene;
 }
 
-planning::Block penalty_area_block(const sim::Field& field, sim::End end, double front_margin) {
-  const sim::Rect a = field.penalty_area(end);
-  planning::Block b{{a.x_min, a.y_min}, {a.x_max, a.y_max}};
+planning::Block block_of(const sim::Rect& r) {
+  return {{r.x_min, r.y_min}, {r.x_max, r.y_max}};
+}
+
+sim::Rect penalty_area_keep_out(const sim::Field& field, sim::End end, double front_margin) {
+  sim::Rect a = field.penalty_area(end);
   if (a.centre().x() < 0.0) {
-    b.max.x() += front_margin;
+    a.x_max += front_margin;
   } else {
-    b.min.x() -= front_margin;
+    a.x_min -= front_margin;
   }
-  return b;
+  return a;
+}
+
+sim::Rect own_keep_out_area(const sim::Field& field) {
+  return penalty_area_keep_out(field, sim::End::own, kOwnPenaltyAreaGap);
 }
 
 }  // namespace csf::skills

@@ -148,4 +148,12 @@ struct Field {
   std::vector<Segment> line_markings() const;
 };
 
+/// The point nearest to `p` straight out of `area` grown by `margin`, through one of its four
+/// sides, that lies at least `inset` inside the playing area (so never out through a goal line
+/// or a wall); `p` itself when it is outside the grown area already or no side qualifies. Ties
+/// go to the +x, −x, +y, −y side in that order. Used to get a robot out of a penalty area by
+/// the shortest way (the rushers' 10-second rule, BumpShootDefense's staging point).
+Eigen::Vector2d nearest_exit(const Field& field, const Rect& area, double margin, double inset,
+                             const Eigen::Vector2d& p);
+
 }  // namespace csf::sim

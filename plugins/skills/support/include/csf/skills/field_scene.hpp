@@ -24,15 +24,22 @@ planning::Scene field_scene(const sim::Field& field);
 planning::Scene world_scene(const sim::Field& field, const model::WorldModel& world,
                             const SceneOptions& options = {});
 
-/// A penalty area as a block to keep out of (NavigationRequest::keep_out), its front (the side
-/// facing the field's centre) moved `front_margin` towards the centre.
-planning::Block penalty_area_block(const sim::Field& field, sim::End end,
-                                   double front_margin = 0.0);
-
 /// The gap field players keep between their circle and the own penalty area's front (m). At the
 /// very edge the least push by an opponent puts the body in, and the 10 seconds start (match
 /// logs: most violations began at a player standing on the front edge, pushed in from the
 /// field). The sides keep no gap: beside the area the field is only 1 m wide.
 inline constexpr double kOwnPenaltyAreaGap = 0.15;
+
+/// A rectangle of the field as a planning block.
+planning::Block block_of(const sim::Rect& r);
+
+/// A penalty area with its front (the side facing the field's centre) moved `front_margin`
+/// towards the centre.
+sim::Rect penalty_area_keep_out(const sim::Field& field, sim::End end, double front_margin);
+
+/// What field players keep out of, the keeper's: the own penalty area with kOwnPenaltyAreaGap
+/// in front (GoToPos and GoToBall through NavigationRequest::keep_out, GetBall and
+/// BumpShootDefense by their own geometry).
+sim::Rect own_keep_out_area(const sim::Field& field);
 
 }  // namespace csf::skills
