@@ -75,14 +75,10 @@ class GoToBall final : public csf::Skill {
     if (on_last_stretch != final_approach_) navigator_->reset();
     final_approach_ = on_last_stretch;
 
-    csf::skills::NavigationRequest request;
-    request.field = &field_;
-    request.world = &world;
+    // To the staging point, unless on the last stretch (below).
+    csf::skills::NavigationRequest request =
+        csf::skills::navigation_request(context, field_, world, line.spot(staging));
     request.heading = line.heading();
-    const auto& role = context.read<csf::model::RoleState>();
-    request.role = role.role;
-    request.teammates = &context.read<csf::model::TeamPaths>();
-    request.now = context.now();
     request.keep_out.push_back(csf::skills::block_of(csf::skills::own_keep_out_area(field_)));
     if (final_approach_) {
       // On the line: the last stretch is straight at the ball, which the plate faces; the ball is
@@ -96,7 +92,6 @@ class GoToBall final : public csf::Skill {
       escape(context, world.self.pose(), line.ball());
       return;
     } else {
-      request.target = line.spot(staging);
       request.extra_obstacles.push_back({line.ball(), body_.ball_radius});
     }
     const auto step = navigator_->step(request);

@@ -41,14 +41,9 @@ class GoToPos final : public csf::Skill {
         role.role == csf::model::Role::none
             ? world.self.pose()
             : role.preferred_pose[static_cast<std::size_t>(role.role)];
-    csf::skills::NavigationRequest request;
-    request.field = &field_;
-    request.world = &world;
-    request.target = target.position();
+    csf::skills::NavigationRequest request =
+        csf::skills::navigation_request(context, field_, world, target.position());
     if (face_heading_) request.heading = target.theta;
-    request.role = role.role;
-    request.teammates = &context.read<csf::model::TeamPaths>();
-    request.now = context.now();
     request.keep_out.push_back(csf::skills::block_of(csf::skills::own_keep_out_area(field_)));
     const auto step = navigator_->step(request);
     context.write<csf::model::MotionCommand>() = step.command;

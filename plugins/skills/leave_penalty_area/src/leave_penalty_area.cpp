@@ -72,13 +72,8 @@ class LeavePenaltyArea final : public csf::Skill {
     }
     if (!exit_) return;  // outside every area: stand
 
-    csf::skills::NavigationRequest request;
-    request.field = &field_;
-    request.world = &world;
-    request.target = *exit_;
-    request.role = context.read<csf::model::RoleState>().role;
-    request.teammates = &context.read<csf::model::TeamPaths>();
-    request.now = context.now();
+    csf::skills::NavigationRequest request =
+        csf::skills::navigation_request(context, field_, world, *exit_);
     request.push_when_blocked = true;  // boxed in by robots: push out rather than break the rule
     request.may_reverse = true;        // pinned, it cannot turn to an exit behind it
     const auto step = navigator_->step(request);

@@ -175,14 +175,9 @@ class SearchBall final : public csf::Skill {
 
   // One cycle of the drive; nothing once it is over (arrived or given up), then the robot turns.
   std::optional<MotionCommand> drive(csf::Context& context, const csf::model::WorldModel& world) {
-    csf::skills::NavigationRequest request;
-    request.field = &field_;
-    request.world = &world;
-    request.target = drive_->target;
+    csf::skills::NavigationRequest request =
+        csf::skills::navigation_request(context, field_, world, drive_->target);
     request.heading = drive_->heading;
-    request.role = context.read<csf::model::RoleState>().role;
-    request.teammates = &context.read<csf::model::TeamPaths>();
-    request.now = context.now();
     const auto step = navigator_->step(request);
     // start_invalid is not a failure: the Navigator steps away from the wall by itself.
     const bool failed = step.update == csf::planning::Update::failed &&

@@ -186,6 +186,19 @@ NavigationStep Navigator::step(const NavigationRequest& request) {
   return out;
 }
 
+NavigationRequest navigation_request(Context& context, const sim::Field& field,
+                                     const model::WorldModel& world,
+                                     const Eigen::Vector2d& target) {
+  NavigationRequest request;
+  request.field = &field;
+  request.world = &world;
+  request.target = target;
+  request.role = context.read<model::RoleState>().role;
+  request.teammates = &context.read<model::TeamPaths>();
+  request.now = context.now();
+  return request;
+}
+
 std::optional<model::TeamMessage> announcement_message(const NavigationStep& step) {
   if (step.announcement.waypoints.empty()) return std::nullopt;
   model::TeamMessage message;

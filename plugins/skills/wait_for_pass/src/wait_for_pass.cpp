@@ -68,14 +68,9 @@ class WaitForPass final : public csf::Skill {
     choose_spot(world, self, ball);
     if (!spot_) return;  // nowhere to score from: wait where it is
 
-    csf::skills::NavigationRequest request;
-    request.field = &field_;
-    request.world = &world;
-    request.target = spot_->point;
+    csf::skills::NavigationRequest request =
+        csf::skills::navigation_request(context, field_, world, spot_->point);
     request.heading = std::atan2(ball.y() - spot_->point.y(), ball.x() - spot_->point.x());
-    request.role = context.read<csf::model::RoleState>().role;
-    request.teammates = &context.read<csf::model::TeamPaths>();
-    request.now = context.now();
     const auto step = navigator_->step(request);
     context.write<csf::model::MotionCommand>() = step.command;
     if (auto message = csf::skills::announcement_message(step)) {

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include <csf/component.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
@@ -99,6 +100,12 @@ class Navigator {
   // keeps in the frame it drove in: on a change of direction it starts from rest.
   bool reversing_ = false;
 };
+
+/// A request to `target` filled in as every navigating skill does: the field and the world
+/// model, the player's role (csf.model.RoleState) and the teammates' paths
+/// (csf.model.TeamPaths) from the context, which the skill must require, and the time.
+NavigationRequest navigation_request(Context& context, const sim::Field& field,
+                                     const model::WorldModel& world, const Eigen::Vector2d& target);
 
 /// The team message that announces a step's path (nothing to send after a failure).
 std::optional<model::TeamMessage> announcement_message(const NavigationStep& step);
