@@ -218,6 +218,7 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
                                      const dsl::Network& network,
                                      const std::filesystem::path& file) const {
   const std::int64_t number = shirt;
+  const bool keeper = shirt == 1;
   PlayerSetup setup;
   setup.name = world->robot_config(robot).name;
   const ParameterValue field = options.field;
@@ -231,7 +232,15 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
         param("start_theta", start.theta),
         param("seed", static_cast<std::int64_t>(options.seed % 1000000) * 10 + robot + 1)}},
       {"PlayerExtraction", {param("field", field)}},
-      {"LocalWorldModel", {param("player", number)}},
+      // The ball memory judges whether a lost ball should be in view: the camera as simulated.
+      {"LocalWorldModel",
+       {param("player", number), param("camera_mount", sensors->mount(robot).theta),
+        param("camera_fov", sensors->config().ball.fov),
+        param("camera_range", sensors->config().ball.max_range),
+        // The goalkeeper does without the ball memory: with it, it held its line for a ball
+        // remembered at a post or in a corner instead of searching from the goal centre, and
+        // conceded 258 goals instead of 215 in 20 matches against the rushers (docs/match.md).
+        param("ball_memory_s", keeper ? 0.0 : 8.0)}},
       {"ObservationReporter", {}},
       {"CompetenceFallback", {param("player", number)}},
       {"RoleUtilities", {param("player", number), param("watch", options.watch)}},

@@ -4,7 +4,7 @@
 
 // Bump on any change to the descriptor, ComponentFactory, ComponentSpec, Component, Skill,
 // Context, Blackboard or a model/ representation's layout.
-#define CSF_ABI_VERSION 3u
+#define CSF_ABI_VERSION 4u
 
 // 'CSF-PLUG' in ASCII.
 #define CSF_PLUGIN_MAGIC 0x4353462D504C5547ull

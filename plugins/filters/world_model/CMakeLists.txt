@@ -9,6 +9,7 @@ csf_add_plugin(NAME csf_world_model
     src/field_obstacles.cpp
     src/player_extraction_component.cpp
     src/local_ball.cpp
+    src/ball_memory.cpp
     src/local_players.cpp
     src/global_entries.cpp
     src/world_model_parameters.cpp
@@ -23,6 +24,7 @@ if(CSF_BUILD_TESTS)
   add_executable(csf_world_model_test
     test/player_extraction_test.cpp
     test/local_world_model_test.cpp
+    test/ball_memory_test.cpp
     test/observation_reporter_test.cpp)
   target_link_libraries(csf_world_model_test PRIVATE csf::testing csf::perception csf::sim
                                                      GTest::gtest_main csf_warnings)

@@ -62,7 +62,10 @@ struct PassRequest {
 
 /// The fused world model, sent back to the players.
 struct GlobalModel {
-  std::optional<TrackedObject> ball;
+  std::optional<TrackedObject> ball;  // predicted to the time the model was made
+  // When an observation was last fused into the ball: the track may be held for seconds after
+  // the team lost sight of it (the fusion's track_timeout). Unset: as fresh as the ball's stamp.
+  std::optional<TimePoint> ball_observed;
   std::vector<TrackedObject> players;
 };
 

@@ -8,7 +8,11 @@
 
 namespace csf::model {
 
-enum class Source : std::uint8_t { local, global };
+enum class Source : std::uint8_t {
+  local,       // the robot's own sensors
+  global,      // the global model (the team's observations fused)
+  remembered,  // nobody sees it now: where it was last estimated, or carried by an opponent
+};
 
 struct BallEstimate {
   TrackedObject track;
@@ -24,7 +28,7 @@ struct WorldModel {
   TimePoint stamp{};
   TrackedObject self;  // own pose and velocity (identity self)
   bool localized = false;
-  std::optional<BallEstimate> ball;  // nullopt: ball position unknown
+  std::optional<BallEstimate> ball;  // nullopt: ball position unknown (not even remembered)
   std::vector<PlayerEstimate> teammates;
   std::vector<PlayerEstimate> opponents;
 };

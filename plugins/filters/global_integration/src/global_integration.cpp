@@ -180,6 +180,7 @@ class GlobalIntegration final : public csf::Component {
         keep_on_field(b->state, bc.field_length / 2, bc.field_width / 2);
       }
       model.ball = *b;
+      model.ball_observed = *last_ball_fused_;
     }
     const double timeout = settings_.fusion.player_tracker.track_timeout;
     for (const auto& p : players_->estimates_at(now)) {

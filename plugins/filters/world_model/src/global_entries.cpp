@@ -66,6 +66,11 @@ std::optional<model::TrackedObject> GlobalEntries::ball(TimePoint t) const {
   return predicted_ball(*model_->ball, t);
 }
 
+std::optional<TimePoint> GlobalEntries::ball_observed() const {
+  if (!model_ || !model_->ball) return std::nullopt;
+  return model_->ball_observed.value_or(model_->ball->stamp);
+}
+
 std::vector<model::TrackedObject> GlobalEntries::players(TimePoint t) const {
   std::vector<model::TrackedObject> out;
   if (!model_) return out;

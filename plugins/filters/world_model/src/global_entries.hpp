@@ -30,6 +30,8 @@ class GlobalEntries {
   /// Returns false if none of them was newer than the one held.
   bool receive(const model::TeamInbox& inbox);
   void expire(TimePoint t);
+  /// When the global ball was last observed by anyone (its stamp if the model does not say).
+  std::optional<TimePoint> ball_observed() const;
 
   bool has_model() const { return model_.has_value(); }
   std::optional<model::TrackedObject> ball(TimePoint t) const;

@@ -14,7 +14,10 @@
 //    local player matched to a global track takes its identity and shirt number, and keeps them
 //    while the match is lost for a while.
 // Ageing: a local object not seen for stale_after seconds is dropped; a global model sent more
-// than global_stale_after seconds ago is dropped.
+// than global_stale_after seconds ago is dropped. When neither the robot nor the global model has
+// a ball, the last estimate is kept as Source::remembered while it could be hidden (BallMemory,
+// ball_memory.hpp): out of the camera's view or range, behind a tracked player, or carried by
+// the opponent it lay at; a spot in plain view without a sighting is soon forgotten.
 //
 // Not localized (SelfLocalization::localized false): percepts cannot be placed on the field, so
 // they are not integrated; WorldModel::localized is false, self carries the filter's pose as it
@@ -30,6 +33,7 @@
 #include <cmath>
 #include <memory>
 
+#include "ball_memory.hpp"
 #include "config_errors.hpp"
 #include "global_entries.hpp"
 #include "local_ball.hpp"
@@ -68,6 +72,7 @@ class LocalWorldModel final : public csf::Component {
     ball_ = std::make_unique<csf::world_model::LocalBall>(settings_.ball);
     players_ = std::make_unique<csf::world_model::LocalPlayers>(settings_.players);
     global_ = std::make_unique<csf::world_model::GlobalEntries>(settings_.global);
+    memory_ = std::make_unique<csf::world_model::BallMemory>(settings_.memory);
   }
 
   void tick(csf::Context& context) override {
@@ -90,15 +95,38 @@ class LocalWorldModel final : public csf::Component {
     world.localized = localized;
     world.self = own_track(self, odometry, now);
 
+    std::optional<csf::TimePoint> observed;  // the chosen estimate's last sighting
     if (const auto b = ball_->estimate(now)) {
       world.ball = csf::model::BallEstimate{*b, Source::local};
+      observed = ball_->last_seen();
     } else if (const auto g = global_->ball(now)) {
       world.ball = csf::model::BallEstimate{*g, Source::global};
+      observed = global_->ball_observed();
     }
     merge_players(world, self.pose, localized, now);
+    recall_ball(world, observed, localized, now);
   }
 
  private:
+  // An estimate without a sighting for ball_memory_after (a global one stands still for
+  // seconds where the team last saw the ball, until the fusion's track timeout) gives way to the
+  // memory: the same spot while it may be hidden, carried by an opponent, or no ball once it
+  // should have been seen. Not localized, the robot cannot tell what is in its view: the
+  // estimate stays as it is.
+  void recall_ball(WorldModel& world, std::optional<csf::TimePoint> observed, bool localized,
+                   csf::TimePoint now) {
+    const bool fresh =
+        world.ball && observed && csf::seconds(now - *observed) <= settings_.memory_after;
+    // A stale estimate is remembered only when nothing is (the memory moves on from the last
+    // fresh one; a spot it disproved is not taken back).
+    if (world.ball && observed && (fresh || !memory_->remembers()))
+      memory_->refresh(world.ball->track, *observed, world.opponents);
+    if (fresh || !localized || !memory_->enabled()) return;
+    world.ball.reset();
+    if (auto m = memory_->recall(world.self.pose(), world.teammates, world.opponents, now))
+      world.ball = csf::model::BallEstimate{*m, Source::remembered};
+  }
+
   static bool finite(const csf::model::Pose2D& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
   }
@@ -194,6 +222,7 @@ class LocalWorldModel final : public csf::Component {
   std::unique_ptr<csf::world_model::LocalBall> ball_;
   std::unique_ptr<csf::world_model::LocalPlayers> players_;
   std::unique_ptr<csf::world_model::GlobalEntries> global_;
+  std::unique_ptr<csf::world_model::BallMemory> memory_;
 };
 
 }  // namespace

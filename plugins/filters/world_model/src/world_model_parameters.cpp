@@ -1,5 +1,7 @@
 #include "world_model_parameters.hpp"
 
+#include <numbers>
+
 #include "config_errors.hpp"
 
 namespace csf::world_model {
@@ -108,7 +110,32 @@ void declare_local_world_model_parameters(ComponentSpec& spec) {
                      .range(1e-4, 100.0))
       .parameter(P::real("player_sigma_turn_rate", d.players.sigma_turn_rate, "rad/s",
                          "sigma of a differentiated turn rate")
-                     .range(1e-4, 100.0));
+                     .range(1e-4, 100.0))
+      .parameter(P::real("ball_memory_s", d.memory.hold_s, "s",
+                         "a ball nobody sees is remembered this long while it may be hidden "
+                         "(0: forgotten at once)")
+                     .range(0.0, 60.0))
+      .parameter(P::real("ball_memory_after", d.memory_after, "s",
+                         "a ball estimate not sighted for this long gives way to the memory")
+                     .range(0.1, 60.0))
+      .parameter(P::real("ball_carry_distance", d.memory.carry_distance, "m",
+                         "an opponent this close to a lost ball carries the remembered ball")
+                     .range(0.0, 5.0))
+      .parameter(P::real("occluder_radius", d.memory.occluder_radius, "m",
+                         "a player this close to the line of sight hides the ball")
+                     .range(0.0, 1.0))
+      .parameter(P::integer("ball_disprove_cycles", d.memory.disprove_cycles,
+                            "cycles a remembered ball may be in plain view unseen")
+                     .range(1, 100))
+      .parameter(P::real("camera_fov", d.memory.camera_fov, "rad",
+                         "full width of the camera's view (for the ball memory)")
+                     .range(0.01, 2 * std::numbers::pi))
+      .parameter(P::real("camera_range", d.memory.camera_range, "m",
+                         "balls farther than this are not found (for the ball memory)")
+                     .range(0.1, 50.0))
+      .parameter(P::real("camera_mount", d.memory.camera_mount, "rad",
+                         "the camera's heading in the robot frame (the goalkeeper's: pi/2)")
+                     .range(-std::numbers::pi, std::numbers::pi));
   declare_ball_observation_parameters(spec);
 }
 
@@ -147,6 +174,17 @@ LocalWorldModelSettings read_local_world_model_parameters(const Parameters& p) {
   s.global.ball_motion = k;
   s.global.stale_after = p.real("global_stale_after");
   s.global.predict = p.boolean("predict_global");
+
+  auto& m = s.memory;
+  s.memory_after = p.real("ball_memory_after");
+  m.hold_s = p.real("ball_memory_s");
+  m.carry_distance = p.real("ball_carry_distance");
+  m.occluder_radius = p.real("occluder_radius");
+  m.disprove_cycles = static_cast<int>(p.integer("ball_disprove_cycles"));
+  m.camera_fov = p.real("camera_fov");
+  m.camera_range = p.real("camera_range");
+  m.camera_mount = p.real("camera_mount");
+  // The declared ranges are what BallMemoryConfig::validate() requires.
   return s;
 }
 

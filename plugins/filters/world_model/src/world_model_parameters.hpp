@@ -7,6 +7,7 @@
 #include <csf/component.hpp>
 #include <csf/perception/ball_observation.hpp>
 
+#include "ball_memory.hpp"
 #include "global_entries.hpp"
 #include "local_ball.hpp"
 #include "local_players.hpp"
@@ -19,9 +20,11 @@ struct LocalWorldModelSettings {
   double self_gate = 0.3;      // m
   double own_sigma_speed = 0.05;
   double own_sigma_turn_rate = 0.1;
+  double memory_after = 1.0;  // s without a sighting: the ball memory takes over
   LocalBallConfig ball;
   LocalPlayersConfig players;
   GlobalEntriesConfig global;
+  BallMemoryConfig memory;
 };
 
 /// observation_sigma_range, ..._bearing, ..._theta, ..._speed, ..._turn_rate,
