@@ -141,6 +141,26 @@ TEST(GlobalIntegration, TracksAndTheBallAreLeftOutAfterTheirTimeouts) {
   }
 }
 
+TEST(GlobalIntegration, TheModelSaysWhenTheBallWasLastSighted) {
+  // The ball is predicted to each send, so its stamp is always the send time; ball_observed is
+  // the last fused sighting's, for the players to tell a held ball from a seen one.
+  auto h = make({{"ball_track_timeout", 1.0}});
+  const Pose2D p1{-2.0, 0.0, 0.0};
+  csf::TimePoint last_sighting{};
+  for (int cycle = 0; cycle < 8; ++cycle) {
+    const auto t = h.clock().now();
+    const bool sees = cycle < 3;
+    if (sees) last_sighting = t;
+    auto o = sees ? observations(p1, ball_sighting(p1, {0.0, 0.5})) : observations(p1);
+    h.put(TeamInbox{{observation_message(1, static_cast<std::uint64_t>(cycle + 1), t, o)}});
+    h.tick();
+    const auto model = sent_model(h);
+    ASSERT_TRUE(model && model->ball && model->ball_observed) << cycle;
+    EXPECT_EQ(model->ball->stamp, t) << cycle;
+    EXPECT_EQ(*model->ball_observed, last_sighting) << cycle;
+  }
+}
+
 TEST(GlobalIntegration, ALostBallIsPredictedNoFurtherThanTheFieldsEdge) {
   // The ball rolls towards the +x wall at 1.5 m/s, seen for 1 s, then never again: the
   // prediction (kept for the 5 s track timeout) would carry it 6 m on, through the wall.
