@@ -73,6 +73,7 @@ struct MatchCommandOptions {
   std::optional<int> halves;
   std::optional<std::string> opponent;
   std::optional<std::string> field;
+  std::optional<int> plan_iterations;
   std::filesystem::path log;  // empty: no log
   std::vector<std::filesystem::path> plugin_dirs;
   bool realtime = false;

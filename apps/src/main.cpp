@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   std::uint64_t match_seed = 1;
   double match_seconds = 600.0;
   int match_halves = 2;
+  int match_plan_iterations = 0;
   std::string match_opponent, match_field;
   auto* match_cmd = app.add_subcommand(
       "match",
@@ -117,6 +118,13 @@ int main(int argc, char** argv) {
           ->check(CLI::IsMember({"rushers", "freiburg", "none"}));
   auto* match_field_opt = match_cmd->add_option("--field", match_field, "2001 (default) or 2002")
                               ->check(CLI::IsMember({"2001", "2002"}));
+  auto* match_plan_iterations_opt =
+      match_cmd
+          ->add_option("--plan-iterations", match_plan_iterations,
+                       "Bound each path query by N planner iterations instead of 5 ms of wall "
+                       "time: the same seed then plays the same match on any machine (default "
+                       "0: the time budget)")
+          ->check(CLI::Range(0, 100000));
   match_cmd->add_option("--log", match.log,
                         "Write the match log here (JSON lines, one per cycle; docs/match.md)");
   match_cmd->add_option("--plugins", match.plugin_dirs,
@@ -293,6 +301,7 @@ int main(int argc, char** argv) {
     if (*match_halves_opt) match.halves = match_halves;
     if (*match_opponent_opt) match.opponent = match_opponent;
     if (*match_field_opt) match.field = match_field;
+    if (*match_plan_iterations_opt) match.plan_iterations = match_plan_iterations;
     return csf::app::match_command(match);
   }
   if (report_cmd->parsed()) {

@@ -40,6 +40,7 @@ int match_command(const MatchCommandOptions& cli) {
     if (cli.halves) options.halves = *cli.halves;
     if (cli.opponent) options.opponent = *cli.opponent;
     if (cli.field) options.field = *cli.field;
+    if (cli.plan_iterations) options.plan_iterations = *cli.plan_iterations;
     options.plugin_dirs = cli.plugin_dirs;
     options.watch = cli.watch;
     options.validate();

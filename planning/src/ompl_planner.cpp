@@ -98,7 +98,7 @@ bool seed_ompl(std::uint32_t seed) {
 
 std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block& bounds,
                                     const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                    PlannerKind kind, double budget_s) {
+                                    PlannerKind kind, double budget_s, int max_iterations) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(budget_s));
@@ -131,15 +131,25 @@ std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block
   planner->setProblemDefinition(pdef);
   planner->setup();
 
+  // RRT-Connect, RRT* and the simplifier ask the condition once per iteration or step (PRM also
+  // from its roadmap thread: atomic, but then the count is not repeatable).
+  const auto counted = [](int limit) {
+    return ob::PlannerTerminationCondition(
+        [calls = std::make_shared<std::atomic<int>>(0), limit] { return ++*calls > limit; });
+  };
   const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(std::max(0.0, left_s * kSearchShare)));
+  const ob::PlannerStatus status = planner->solve(
+      max_iterations > 0
+          ? counted(max_iterations)
+          : ob::timedPlannerTerminationCondition(std::max(0.0, left_s * kSearchShare)));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
   og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   const double rest_s = std::chrono::duration<double>(deadline - Clock::now()).count();
-  if (rest_s > 0.0) {
-    og::PathSimplifier simplifier(si);
+  og::PathSimplifier simplifier(si);
+  if (max_iterations > 0) {
+    simplifier.simplify(path, counted(max_iterations), false);
+  } else if (rest_s > 0.0) {
     simplifier.simplify(path, ob::timedPlannerTerminationCondition(rest_s), false);
   }
 

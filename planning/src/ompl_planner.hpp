@@ -12,9 +12,11 @@ namespace csf::planning::detail {
 
 /// A path from `start` to `goal` found within `budget_s`, or nothing. Every segment of the
 /// result is free for `checker`. Search gets most of the budget, simplification the rest.
+/// With `max_iterations` > 0 the clock plays no part: the search stops after that many planner
+/// iterations and the simplifier after as many steps, so a seeded run repeats exactly.
 std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block& bounds,
                                     const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                    PlannerKind kind, double budget_s);
+                                    PlannerKind kind, double budget_s, int max_iterations);
 
 /// See csf::planning::seed_sampling.
 bool seed_ompl(std::uint32_t seed);

@@ -42,6 +42,7 @@ PathPlanner::PathPlanner(PlannerConfig config) : config_(config) {
   require(config_.robot_radius > 0.0, "robot_radius must be positive");
   require(config_.safety_margin >= 0.0, "safety_margin must not be negative");
   require(config_.time_budget_s > 0.0, "time_budget_s must be positive");
+  require(config_.max_iterations >= 0, "max_iterations must not be negative");
   require(config_.reachability_cell > 0.0, "reachability_cell must be positive");
   require(config_.reachability_max_cells > 0, "reachability_max_cells must be positive");
 }
@@ -63,7 +64,7 @@ PlanResult PathPlanner::plan(const Scene& scene, const Eigen::Vector2d& start,
 
   ++stats_.sampling_runs;
   if (auto path = detail::sample_path(checker, scene.bounds, start, goal, config_.planner,
-                                      config_.time_budget_s))
+                                      config_.time_budget_s, config_.max_iterations))
     return Path{std::move(*path), PathKind::sampled};
 
   const auto reach =

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "apps/run_command.hpp"
 
@@ -60,6 +62,41 @@ TEST(MatchCli, PlaysCsFreiburgAgainstASecondCsFreiburgTeam) {
   fs::remove(log);
 }
 
+// The cycles of a dumped log without the wall-clock stamps, which always differ.
+std::vector<nlohmann::json> cycles_without_wall_time(const fs::path& log) {
+  const auto r = run(fmt::format("log dump {}", log.string()), false);
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::vector<nlohmann::json> out;
+  std::size_t begin = 0;
+  for (std::size_t end; (end = r.out.find('\n', begin)) != std::string::npos; begin = end + 1) {
+    auto j = nlohmann::json::parse(r.out.substr(begin, end - begin));
+    j.erase("wall_s");
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+TEST(MatchCli, WithPlanIterationsTheSameSeedPlaysTheSameMatch) {
+  // Bounded by iterations, not by 5 ms of wall time, the planners' paths depend only on the
+  // seed: two runs write the same log, cycle for cycle, whatever else the machine is doing.
+  std::vector<std::vector<nlohmann::json>> runs;
+  for (const char* name : {"csf_match_repeat_a.log", "csf_match_repeat_b.log"}) {
+    const fs::path log = fs::temp_directory_path() / name;
+    const auto r =
+        run(fmt::format("match --seconds 30 --halves 1 --seed 3 --plan-iterations 300 --quiet "
+                        "--plugins {} --log {}",
+                        CSF_BUILD_PLUGIN_DIR, log.string()));
+    ASSERT_EQ(r.status, 0) << r.out;
+    runs.push_back(cycles_without_wall_time(log));
+    fs::remove(log);
+  }
+  ASSERT_EQ(runs[0].size(), 1u + 300u + 1u);
+  ASSERT_EQ(runs[1].size(), runs[0].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    ASSERT_EQ(runs[0][i], runs[1][i]) << "line " << i + 1;
+  }
+}
+
 TEST(MatchCli, BadOptionsAndFilesAreClearErrors) {
   auto r = run("match --opponent martians");
   EXPECT_NE(r.status, 0);
@@ -69,6 +106,9 @@ TEST(MatchCli, BadOptionsAndFilesAreClearErrors) {
   EXPECT_NE(r.out.find("cannot read"), std::string::npos) << r.out;
   r = run("match --config /nonexistent/match.toml");
   EXPECT_EQ(r.status, 2);
+  r = run("match --plan-iterations -3");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--plan-iterations"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -286,9 +286,11 @@ TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
 
 TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   const fs::path file = temp_file("csf_match.toml");
-  std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n";
+  std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"
+                         "plan_iterations = 400\n";
   MatchOptions o;
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
+  EXPECT_EQ(o.plan_iterations, 400);
   EXPECT_EQ(o.seed, 9u);
   EXPECT_DOUBLE_EQ(o.half_seconds, 30.0);
   EXPECT_EQ(o.opponent, "none");
@@ -296,10 +298,10 @@ TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   std::ofstream(file) << "opponent = \"freiburg\"\n";
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
   EXPECT_EQ(o.opponent, "freiburg");
-  std::ofstream(file) << "seed = 9\nsecnds = 30\nopponent = \"martians\"\n";
+  std::ofstream(file) << "seed = 9\nsecnds = 30\nopponent = \"martians\"\nplan_iterations = -1\n";
   MatchOptions p;
   const auto problems = csf::match::read_match_config(file, p);
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0].where.line, 2);
   EXPECT_NE(problems[0].message.find("seconds"), std::string::npos) << problems[0].message;
   EXPECT_EQ(problems[1].where.line, 3);

@@ -115,6 +115,24 @@ TEST(PathPlanner, ReachableButOutOfTimeIsATimeout) {
   EXPECT_EQ(r.error(), PlanError::timeout);
 }
 
+TEST(PathPlanner, AnIterationBoundReplacesTheClock) {
+  test::seed();
+  // One iteration cannot get round the wall, however much time there is ...
+  PlannerConfig c;
+  c.time_budget_s = 0.1;
+  c.max_iterations = 1;
+  const PlanResult few = PathPlanner(c).plan(wall_of_robots_scene(), {-2.0, 0.0}, {2.0, 0.0});
+  ASSERT_FALSE(few);
+  EXPECT_EQ(few.error(), PlanError::timeout);
+  // ... and enough iterations find the way with no time worth mentioning: the clock plays no
+  // part (a budget of 1 ns fails the same query when it bounds the search).
+  c.time_budget_s = 1e-9;
+  c.max_iterations = 5000;
+  const PlanResult many = PathPlanner(c).plan(wall_of_robots_scene(), {-2.0, 0.0}, {2.0, 0.0});
+  ASSERT_TRUE(many);
+  EXPECT_EQ(many->kind, PathKind::sampled);
+}
+
 TEST(PathPlanner, InvalidStartOrGoal) {
   Scene scene = field_scene();
   scene.obstacles.push_back({{0.0, 0.0}, 0.31});
@@ -157,6 +175,9 @@ TEST(PathPlanner, RejectsBadConfig) {
   EXPECT_THROW(PathPlanner{c}, std::invalid_argument);
   c = {};
   c.safety_margin = -0.01;
+  EXPECT_THROW(PathPlanner{c}, std::invalid_argument);
+  c = {};
+  c.max_iterations = -1;
   EXPECT_THROW(PathPlanner{c}, std::invalid_argument);
 }
 

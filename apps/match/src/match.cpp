@@ -62,6 +62,9 @@ void MatchOptions::validate() const {
   if (!(rusher_speed > 0.0 && rusher_speed <= 3.0)) {
     fail(fmt::format("rusher speed must be in (0, 3] m/s, not {}", rusher_speed));
   }
+  if (plan_iterations < 0 || plan_iterations > 100000) {
+    fail(fmt::format("plan iterations must be in [0, 100000], not {}", plan_iterations));
+  }
 }
 
 // One CS Freiburg team in the world: its robots (goalkeeper first), its own bus and host (its
@@ -249,14 +252,21 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
       {"SoccerInputs", {param("field", field), param("bump_defense", options.bump_defense)}},
       {"ActionSelection", {param("network", file.string()), param("watch", options.watch)}},
   };
-  // One skill instance per module; the rules variant goes to every skill that has a `field`.
+  // One skill instance per module; the rules variant goes to every skill that has a `field`,
+  // the planner's iteration bound to every one that plans (unless the network sets them).
   setup.skills = dsl::skill_instances(network);
+  const std::int64_t iterations = options.plan_iterations;
   for (auto& s : setup.skills) {
     const ComponentType* type = registry.find(s.type);
-    if (type == nullptr || type->spec.find_parameter("field") == nullptr) continue;
-    const bool given = std::any_of(s.parameters.begin(), s.parameters.end(),
-                                   [](const RawParameter& p) { return p.name == "field"; });
-    if (!given) s.parameters.push_back(param("field", field));
+    if (type == nullptr) continue;
+    for (const RawParameter& common :
+         {param("field", field), param("plan_iterations", iterations)}) {
+      if (type->spec.find_parameter(common.name) == nullptr) continue;
+      if (common.name == "plan_iterations" && iterations == 0) continue;  // the skill's default
+      const bool given = std::any_of(s.parameters.begin(), s.parameters.end(),
+                                     [&](const RawParameter& p) { return p.name == common.name; });
+      if (!given) s.parameters.push_back(common);
+    }
   }
   return setup;
 }

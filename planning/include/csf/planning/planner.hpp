@@ -26,6 +26,10 @@ struct PlannerConfig {
   double robot_radius = 0.31;    // m, the planning robot's circumscribed circle
   double safety_margin = 0.05;   // m, added to robot_radius for every check
   double time_budget_s = 0.005;  // s, per query: sampling and simplification together
+  // > 0: no clock at all: each query searches at most this many planner iterations and
+  // simplifies in as many steps, so the same seed and scene give the same path on any machine
+  // and load (the time budget then does not bound the query). 0: the time budget alone.
+  int max_iterations = 0;
   PlannerKind planner = PlannerKind::rrt_connect;
   // Grid cell of the flood fill that tells `unreachable` from `timeout` after a failed search,
   // and the most cells it may visit before it gives up and says `timeout`.

@@ -26,6 +26,10 @@ void declare_navigation_parameters(ComponentSpec& spec, double default_max_speed
                                         "slow down for higher-priority teammates' paths"))
       .parameter(ParameterSpec::real("plan_budget", 0.005, "s", "planner time per query")
                      .range(0.0005, 0.1))
+      .parameter(ParameterSpec::integer("plan_iterations", 0,
+                                        "0: plan_budget bounds each query; > 0: this many "
+                                        "planner iterations instead (no clock: runs repeat)")
+                     .range(0, 100000))
       .parameter(ParameterSpec::real("safety_margin", 0.05, "m",
                                      "added to the robot radius when checking paths")
                      .range(0.0, 0.5));
@@ -45,6 +49,7 @@ NavigatorConfig navigator_config(const Parameters& parameters) {
   config.follower.limits.max_speed = parameters.real("max_speed");
   config.coordinate = parameters.boolean("coordinate");
   config.planner.time_budget_s = parameters.real("plan_budget");
+  config.planner.max_iterations = static_cast<int>(parameters.integer("plan_iterations"));
   config.planner.safety_margin = parameters.real("safety_margin");
   config.coordination.safety_margin = parameters.real("safety_margin");
   return config;

@@ -33,6 +33,9 @@ struct MatchOptions {
   bool watch = false;                              // reload changed networks, fields per cycle
   bool bump_defense = true;   // BumpShootDefense switched on (against fast opponents)
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
+  // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
+  // same seed then plays the same match on any machine and load (0: the time budget).
+  int plan_iterations = 0;
   /// Throws csf::Error(config_invalid) naming the option.
   void validate() const;
 };

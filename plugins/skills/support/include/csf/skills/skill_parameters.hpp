@@ -6,6 +6,7 @@
 //   max_speed  m/s                           the translational speed limit while driving
 //   coordinate bool                          prioritized path coordination (paper IV-C)
 //   plan_budget s                            the planner's time budget per query
+//   plan_iterations                          > 0: an iteration bound instead (repeatable runs)
 //   safety_margin m                          added to the robot radius when checking paths
 #include <csf/component.hpp>
 #include <csf/parameters.hpp>
