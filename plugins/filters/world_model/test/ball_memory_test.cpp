@@ -26,13 +26,7 @@ using csf::testing::ComponentHarness;
 using namespace csf::world_model::test;
 
 ComponentHarness make(const csf::testing::ParameterList& parameters = {}) {
-  return ComponentHarness(plugin().registry(), "LocalWorldModel", parameters);
-}
-
-PlayerPercepts players_at(const Pose2D& pose, const std::vector<Eigen::Vector2d>& global) {
-  PlayerPercepts p;
-  for (const auto& g : global) p.players.push_back({pose.to_local(g), 0.4});
-  return p;
+  return local_world_model(parameters);
 }
 
 BallPercept ball_at(const Pose2D& pose, const Eigen::Vector2d& global) {
@@ -45,7 +39,7 @@ const WorldModel& cycle(ComponentHarness& h, const Pose2D& pose,
                         const std::vector<Eigen::Vector2d>& players,
                         const std::optional<Eigen::Vector2d>& ball = std::nullopt) {
   h.put(localized_at(pose));
-  h.put(players_at(pose, players));
+  h.put(percepts_of(pose, players));
   h.put(ball ? ball_at(pose, *ball) : BallPercept{});
   h.tick();
   return h.get<WorldModel>();

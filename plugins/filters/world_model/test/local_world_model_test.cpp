@@ -24,13 +24,7 @@ using csf::testing::ComponentHarness;
 using namespace csf::world_model::test;
 
 ComponentHarness make(const csf::testing::ParameterList& parameters = {}) {
-  return ComponentHarness(plugin().registry(), "LocalWorldModel", parameters);
-}
-
-PlayerPercepts percepts_of(const Pose2D& pose, const std::vector<Eigen::Vector2d>& global) {
-  PlayerPercepts p;
-  for (const auto& g : global) p.players.push_back({pose.to_local(g), 0.4});
-  return p;
+  return local_world_model(parameters);
 }
 
 TEST(LocalWorldModel, BallPerceptGoesToTheGlobalFrameWithTheCovarianceOfEq8) {

@@ -6,6 +6,7 @@
 #include <csf/testing/harness.hpp>
 
 #include <chrono>
+#include <vector>
 
 namespace csf::world_model::test {
 
@@ -44,6 +45,19 @@ inline model::TrackedObject object_at(double x, double y, model::ObjectIdentity 
   o.state << x, y, 0.0, 0.0, 0.0;
   o.covariance = model::TrackCovariance::Identity() * 0.01;
   return o;
+}
+
+/// LocalWorldModel with these parameters, loaded from the plugin.
+inline testing::ComponentHarness local_world_model(const testing::ParameterList& parameters = {}) {
+  return testing::ComponentHarness(plugin().registry(), "LocalWorldModel", parameters);
+}
+
+/// The laser's player percepts of players at `global` positions, seen from `pose`.
+inline model::PlayerPercepts percepts_of(const model::Pose2D& pose,
+                                         const std::vector<Eigen::Vector2d>& global) {
+  model::PlayerPercepts p;
+  for (const auto& g : global) p.players.push_back({pose.to_local(g), 0.4});
+  return p;
 }
 
 /// An inbox with one global-model message from the integrator, sent at `sent`.
