@@ -287,10 +287,11 @@ TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
 TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   const fs::path file = temp_file("csf_match.toml");
   std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"
-                         "plan_iterations = 400\n";
+                         "plan_iterations = 400\nopponent_heading_tactics = false\n";
   MatchOptions o;
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
   EXPECT_EQ(o.plan_iterations, 400);
+  EXPECT_FALSE(o.opponent_heading_tactics);
   EXPECT_EQ(o.seed, 9u);
   EXPECT_DOUBLE_EQ(o.half_seconds, 30.0);
   EXPECT_EQ(o.opponent, "none");

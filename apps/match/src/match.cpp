@@ -249,7 +249,9 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
       {"RoleUtilities", {param("player", number), param("watch", options.watch)}},
       {"RoleNegotiation", {}},
       {"PathSharing", {}},
-      {"SoccerInputs", {param("field", field), param("bump_defense", options.bump_defense)}},
+      {"SoccerInputs",
+       {param("field", field), param("bump_defense", options.bump_defense),
+        param("opponent_heading_tactics", options.opponent_heading_tactics)}},
       {"ActionSelection", {param("network", file.string()), param("watch", options.watch)}},
   };
   // One skill instance per module; the rules variant goes to every skill that has a `field`,

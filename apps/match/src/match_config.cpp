@@ -16,7 +16,7 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
         o = start;
         r.allow(root, "",
                 {"seed", "seconds", "halves", "opponent", "field", "localization", "networks",
-                 "rusher_speed", "bump_defense", "plan_iterations"});
+                 "rusher_speed", "bump_defense", "opponent_heading_tactics", "plan_iterations"});
         if (auto v = r.integer(root, "seed", "", 0, 1'000'000'000'000)) {
           o.seed = static_cast<std::uint64_t>(*v);
         }
@@ -33,6 +33,9 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
         if (auto v = r.string(root, "networks", "")) o.networks = base / *v;
         if (auto v = r.number(root, "rusher_speed", "", 0.1, 3.0)) o.rusher_speed = *v;
         if (auto v = r.value<bool>(root, "bump_defense", "", "true or false")) o.bump_defense = *v;
+        if (auto v = r.value<bool>(root, "opponent_heading_tactics", "", "true or false")) {
+          o.opponent_heading_tactics = *v;
+        }
         if (auto v = r.integer(root, "plan_iterations", "", 0, 100000)) {
           o.plan_iterations = static_cast<int>(*v);
         }

@@ -32,6 +32,9 @@ struct MatchOptions {
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
   bool watch = false;                              // reload changed networks, fields per cycle
   bool bump_defense = true;   // BumpShootDefense switched on (against fast opponents)
+  // The goalkeeper's tactics (e) and (f), which assume the attacker kicks straight ahead
+  // ("switched on or off at game start", paper V-A).
+  bool opponent_heading_tactics = true;
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
   // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
   // same seed then plays the same match on any machine and load (0: the time budget).

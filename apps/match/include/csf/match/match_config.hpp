@@ -11,6 +11,7 @@
 //   networks = "networks"  # relative to the file
 //   rusher_speed = 1.5
 //   bump_defense = true
+//   opponent_heading_tactics = true
 //   plan_iterations = 0    # > 0: iteration-bounded path queries, repeatable matches
 #include <filesystem>
 #include <vector>
