@@ -284,6 +284,19 @@ TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
   EXPECT_THROW(Match{o}, csf::Error);
 }
 
+TEST(MatchOptions, TheKeepersHeadingTacticsAreOffAgainstTheRushersUnlessSet) {
+  MatchOptions o;
+  EXPECT_FALSE(o.heading_tactics());  // the rushers push the ball more than they kick it
+  o.opponent = "freiburg";
+  EXPECT_TRUE(o.heading_tactics());
+  o.opponent = "rushers";
+  o.opponent_heading_tactics = true;
+  EXPECT_TRUE(o.heading_tactics());
+  o.opponent = "freiburg";
+  o.opponent_heading_tactics = false;
+  EXPECT_FALSE(o.heading_tactics());
+}
+
 TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   const fs::path file = temp_file("csf_match.toml");
   std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"
@@ -291,7 +304,7 @@ TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   MatchOptions o;
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
   EXPECT_EQ(o.plan_iterations, 400);
-  EXPECT_FALSE(o.opponent_heading_tactics);
+  EXPECT_EQ(o.opponent_heading_tactics, std::optional<bool>(false));
   EXPECT_EQ(o.seed, 9u);
   EXPECT_DOUBLE_EQ(o.half_seconds, 30.0);
   EXPECT_EQ(o.opponent, "none");

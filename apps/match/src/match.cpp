@@ -251,7 +251,7 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
       {"PathSharing", {}},
       {"SoccerInputs",
        {param("field", field), param("bump_defense", options.bump_defense),
-        param("opponent_heading_tactics", options.opponent_heading_tactics)}},
+        param("opponent_heading_tactics", options.heading_tactics())}},
       {"ActionSelection", {param("network", file.string()), param("watch", options.watch)}},
   };
   // One skill instance per module; the rules variant goes to every skill that has a `field`,

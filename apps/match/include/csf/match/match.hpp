@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,12 @@ struct MatchOptions {
   std::filesystem::path networks;  // directory with field_player.ebn and goalkeeper.ebn
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
   bool watch = false;                              // reload changed networks, fields per cycle
-  bool bump_defense = true;   // BumpShootDefense switched on (against fast opponents)
+  bool bump_defense = true;  // BumpShootDefense switched on (against fast opponents)
   // The goalkeeper's tactics (e) and (f), which assume the attacker kicks straight ahead
-  // ("switched on or off at game start", paper V-A).
-  bool opponent_heading_tactics = true;
+  // ("switched on or off at game start", paper V-A). Unset: off against the rushers, which
+  // push the ball more than they kick it (40 matches: 115:409 off, 76:482 on), on otherwise.
+  std::optional<bool> opponent_heading_tactics;
+  bool heading_tactics() const { return opponent_heading_tactics.value_or(opponent != "rushers"); }
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
   // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
   // same seed then plays the same match on any machine and load (0: the time budget).
