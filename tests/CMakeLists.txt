@@ -144,6 +144,7 @@ add_subdirectory(planning)
 # and the report.
 add_executable(match_tests match/match_test.cpp match/rushers_test.cpp)
 target_link_libraries(match_tests PRIVATE csf::match GTest::gtest_main csf_warnings)
+target_include_directories(match_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(match_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD_PLUGIN_DIR}"
                                                CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
 add_dependencies(match_tests csf_all_plugins)

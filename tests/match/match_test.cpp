@@ -14,6 +14,9 @@
 #include <csf/match/match_config.hpp>
 #include <csf/match/match_log.hpp>
 #include <csf/match/report.hpp>
+#include <vector>
+
+#include "match/synthetic_log.hpp"
 
 namespace {
 
@@ -113,6 +116,37 @@ TEST(MatchLog, StaysReadableWhenTheMatchIsKilledMidLine) {
   EXPECT_NEAR(report.duration_s, 5.0, 1e-9);
   EXPECT_TRUE(report.truncated);
   fs::remove(cut);
+}
+
+TEST(Report, CountsTheTenSecondViolationsOfEachTeam) {
+  // The hand-written log with one violation by CS Freiburg (cycle 5) and two by the opponent.
+  const fs::path file = temp_file("csf_violations.log");
+  synthetic_log::write(file);
+  std::vector<nlohmann::json> lines;
+  {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  }
+  const auto violation = [](const char* team) {
+    return nlohmann::json{
+        {"t", 0.5}, {"kind", "penalty_area_violation"}, {"team", team}, {"text", "10-second rule"}};
+  };
+  lines[1 + 5]["events"].push_back(violation("own"));
+  lines[1 + 6]["events"].push_back(violation("opponent"));
+  lines[1 + 7]["events"].push_back(violation("opponent"));
+  {
+    std::ofstream out(file, std::ios::trunc);
+    for (const auto& j : lines) out << j.dump() << '\n';
+  }
+  const auto report = csf::match::compute_report(csf::match::read_match_log(file));
+  EXPECT_EQ(report.own_penalty_violations, 1);
+  EXPECT_EQ(report.opponent_penalty_violations, 2);
+  const auto json = csf::match::to_json(report);
+  EXPECT_EQ(json.at("own_penalty_area_violations"), 1);
+  EXPECT_EQ(json.at("opponent_penalty_area_violations"), 2);
+  EXPECT_NE(csf::match::to_text(report).find("by CS Freiburg: 1, by the opponent: 2"),
+            std::string::npos);
+  fs::remove(file);
 }
 
 TEST(MatchLog, AFileThatIsNotAMatchLogIsRefusedWithItsLine) {

@@ -202,9 +202,10 @@ Report compute_report(const MatchLogData& log) {
   }
   for (const json& c : log.cycles) {
     for (const json& e : c.at("events")) {
-      if (e.value("kind", "") == "penalty_area_violation" && e.value("team", "") == "own") {
-        ++r.own_penalty_violations;
-      }
+      if (e.value("kind", "") != "penalty_area_violation") continue;
+      const std::string team = e.value("team", "");
+      if (team == "own") ++r.own_penalty_violations;
+      if (team == "opponent") ++r.opponent_penalty_violations;
     }
     r.failures += c.at("failures").size();
   }
@@ -244,6 +245,7 @@ json to_json(const Report& r) {
       {"realtime_factor", r.realtime_factor},
       {"failures", r.failures},
       {"own_penalty_area_violations", r.own_penalty_violations},
+      {"opponent_penalty_area_violations", r.opponent_penalty_violations},
       {"truncated", r.truncated}};
   if (r.opponent) {
     out["opponent"] = {{"roles", roles_json(r.opponent->roles)},
@@ -269,8 +271,9 @@ std::string to_text(const Report& r) {
       "\nball observations: {}, rejected by the Markov filter: {} ({:.2f} %; paper 0.8 %)\n",
       r.ball_observations, r.ball_rejected, rejected);
   out += localization_text(r.mean_error_m, r.mean_error_deg);
-  out += fmt::format("component failures: {}; 10-second violations by CS Freiburg: {}\n",
-                     r.failures, r.own_penalty_violations);
+  out += fmt::format(
+      "component failures: {}; 10-second violations by CS Freiburg: {}, by the opponent: {}\n",
+      r.failures, r.own_penalty_violations, r.opponent_penalty_violations);
   if (r.opponent) {
     out += "\nThe opponent, a second CS Freiburg team:\n";
     out += tables_text(r.opponent->roles, r.opponent->skills);

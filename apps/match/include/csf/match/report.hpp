@@ -54,7 +54,8 @@ struct Report {
   double wall_s = 0.0;
   double realtime_factor = 0.0;
   std::uint64_t failures = 0;
-  int own_penalty_violations = 0;
+  int own_penalty_violations = 0;       // 10-second violations by CS Freiburg
+  int opponent_penalty_violations = 0;  // by the opponent (rushers or the second team)
   bool truncated = false;
   // The second CS Freiburg team's figures, if the log has players of it (opponent "freiburg");
   // the own team's stay in the fields above.
