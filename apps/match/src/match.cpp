@@ -257,14 +257,15 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
   // One skill instance per module; the rules variant goes to every skill that has a `field`,
   // the planner's iteration bound to every one that plans (unless the network sets them).
   setup.skills = dsl::skill_instances(network);
-  const std::int64_t iterations = options.plan_iterations;
+  std::vector<RawParameter> commons{param("field", field)};
+  if (options.plan_iterations > 0) {  // 0 leaves the skills' default, the time budget
+    commons.push_back(param("plan_iterations", std::int64_t{options.plan_iterations}));
+  }
   for (auto& s : setup.skills) {
     const ComponentType* type = registry.find(s.type);
     if (type == nullptr) continue;
-    for (const RawParameter& common :
-         {param("field", field), param("plan_iterations", iterations)}) {
+    for (const RawParameter& common : commons) {
       if (type->spec.find_parameter(common.name) == nullptr) continue;
-      if (common.name == "plan_iterations" && iterations == 0) continue;  // the skill's default
       const bool given = std::any_of(s.parameters.begin(), s.parameters.end(),
                                      [&](const RawParameter& p) { return p.name == common.name; });
       if (!given) s.parameters.push_back(common);

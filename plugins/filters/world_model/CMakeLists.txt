@@ -2,7 +2,8 @@
 # (paper III-A/III-B): PlayerExtraction (laser scan → players), LocalWorldModel (own pose, ball,
 # players, merged with the global model) and ObservationReporter (observations → the global
 # sensor integration). docs/plugins_perception.md describes components and parameters.
-# csf::sim is linked only for the field geometry (csf::sim::Field) of PlayerExtraction.
+# csf::sim is linked only for the field geometry (csf::sim::Field) of PlayerExtraction,
+# csf::fields_geometry for the ball memory's line-of-sight test (distance to a segment).
 csf_add_plugin(NAME csf_world_model
   SOURCES
     src/plugin.cpp
@@ -15,7 +16,7 @@ csf_add_plugin(NAME csf_world_model
     src/world_model_parameters.cpp
     src/local_world_model.cpp
     src/observation_reporter.cpp
-  LINK csf::perception csf::sim)
+  LINK csf::perception csf::sim csf::fields_geometry)
 
 if(CSF_BUILD_TESTS)
   find_package(GTest REQUIRED)

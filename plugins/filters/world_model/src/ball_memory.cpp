@@ -1,6 +1,8 @@
 // The remembered ball (ball_memory.hpp).
 #include "ball_memory.hpp"
 
+#include <csf/fields/geometry.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,14 +19,6 @@ constexpr double kSpreadSpeed = 0.3;  // m/s
 // A ball hidden behind a robot lies about this far beyond the robot's centre: half a body and
 // a ball radius.
 constexpr double kBehind = 0.32;  // m
-
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double s = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
 
 const model::PlayerEstimate* nearest(const std::vector<model::PlayerEstimate>& players,
                                      const Eigen::Vector2d& to, double within) {
@@ -101,12 +95,11 @@ std::optional<model::TrackedObject> BallMemory::recall(
     }
     out.state.head<2>() = *carrier_ + offset_;
   }
-  const double spread = std::sqrt(std::max(0.0, out.covariance(0, 0))) + kSpreadSpeed * age;
-  const double spread_y = std::sqrt(std::max(0.0, out.covariance(1, 1))) + kSpreadSpeed * age;
-  out.covariance(0, 0) = spread * spread;
-  out.covariance(1, 1) = spread_y * spread_y;
+  for (const int axis : {0, 1}) {
+    const double spread = std::sqrt(std::max(0.0, out.covariance(axis, axis))) + kSpreadSpeed * age;
+    out.covariance(axis, axis) = spread * spread;
+  }
   out.covariance(0, 1) = out.covariance(1, 0) = 0.0;
-  ball_->state.head<2>() = out.state.head<2>();
   if (hidden(self, out.position(), teammates, opponents)) {
     in_plain_view_ = 0;
   } else if (++in_plain_view_ >= config_.disprove_cycles) {
@@ -123,9 +116,9 @@ std::optional<model::TrackedObject> BallMemory::recall(
     offset_ =
         away.norm() > 0.0 ? Eigen::Vector2d(kBehind * away.normalized()) : Eigen::Vector2d::Zero();
     out.state.head<2>() = *carrier_ + offset_;
-    ball_->state.head<2>() = out.state.head<2>();
     in_plain_view_ = 0;
   }
+  ball_->state.head<2>() = out.state.head<2>();  // where it is remembered from now on
   return out;
 }
 
@@ -150,7 +143,7 @@ bool BallMemory::hidden(const model::Pose2D& self, const Eigen::Vector2d& ball,
       if (!q.allFinite()) continue;
       // Only a player between the camera and the ball hides it, not one beyond it.
       if ((q - eye).dot(d) <= 0.0 || (q - eye).norm() >= d.norm()) continue;
-      if (distance_to_segment(q, eye, ball) < config_.occluder_radius) return true;
+      if (fields::distance_to_segment(q, {eye, ball}) < config_.occluder_radius) return true;
     }
   }
   return false;

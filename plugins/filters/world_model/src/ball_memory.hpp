@@ -10,9 +10,8 @@
 // the remembered ball moves with that opponent's track, at its velocity. A remembered spot in
 // plain view without a sighting for `disprove_cycles` cycles in a row moves behind the opponent
 // nearest to it (within `reanchor_distance`: the closest place it can be hidden), which then
-// carries it; without such an opponent it is forgotten, and so is
-// any memory older than `hold_s`. With hold_s = 0 the memory is off: estimates are used as
-// they come, however stale.
+// carries it; without such an opponent it is forgotten, and so is any memory older than
+// `hold_s`. With hold_s = 0 the memory is off: estimates are used as they come, however stale.
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -47,8 +46,8 @@ class BallMemory {
   void refresh(const model::TrackedObject& ball, TimePoint observed,
                const std::vector<model::PlayerEstimate>& opponents);
   /// No fresh estimate this cycle: the remembered ball at `now`, or none when its sighting is
-  /// more than hold_s old or it was disproved. `self` is the robot's pose; `players` are all
-  /// players it tracks (teammates and opponents), which may hide the ball.
+  /// more than hold_s old or it was disproved. `self` is the robot's pose; the teammates and
+  /// opponents it tracks may hide the ball.
   std::optional<model::TrackedObject> recall(const model::Pose2D& self,
                                              const std::vector<model::PlayerEstimate>& teammates,
                                              const std::vector<model::PlayerEstimate>& opponents,
@@ -66,8 +65,8 @@ class BallMemory {
   std::optional<model::TrackedObject> ball_;
   std::optional<Eigen::Vector2d> carrier_;            // the carrying opponent's last position
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();  // ball minus carrier
-  TimePoint estimated_{};                             // the remembered estimate's stamp
-  std::optional<TimePoint> disproved_;                // stamp of the last estimate found wrong
+  TimePoint estimated_{};                             // the remembered estimate's last sighting
+  std::optional<TimePoint> disproved_;                // last sighting of one found wrong
   int in_plain_view_ = 0;                             // consecutive cycles
 };
 

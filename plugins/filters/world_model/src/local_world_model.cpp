@@ -115,13 +115,14 @@ class LocalWorldModel final : public csf::Component {
   // estimate stays as it is.
   void recall_ball(WorldModel& world, std::optional<csf::TimePoint> observed, bool localized,
                    csf::TimePoint now) {
+    if (!memory_->enabled()) return;  // estimates as they come
     const bool fresh =
         world.ball && observed && csf::seconds(now - *observed) <= settings_.memory_after;
     // A stale estimate is remembered only when nothing is (the memory moves on from the last
     // fresh one; a spot it disproved is not taken back).
     if (world.ball && observed && (fresh || !memory_->remembers()))
       memory_->refresh(world.ball->track, *observed, world.opponents);
-    if (fresh || !localized || !memory_->enabled()) return;
+    if (fresh || !localized) return;
     world.ball.reset();
     if (auto m = memory_->recall(world.self.pose(), world.teammates, world.opponents, now))
       world.ball = csf::model::BallEstimate{*m, Source::remembered};
