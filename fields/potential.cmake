@@ -2,6 +2,7 @@
 # Plain Eigen geometry: no CGAL here (that is csf_fields_geometry's), and no csf::sim.
 add_library(csf_fields_potential STATIC
   src/terms.cpp
+  src/bound_term.cpp
   src/term_read.cpp
   src/field_definition.cpp
   src/role_fields.cpp

@@ -81,19 +81,21 @@ FieldEvaluator::FieldEvaluator(const FieldDefinition& definition, const Situatio
     total += scale_.back();
   }
   for (auto& s : scale_) s = total > 0.0 ? s / total : 0.0;
+  terms_.reserve(definition.terms.size());
+  for (const auto& term : definition.terms) terms_.emplace_back(term.shape, context_);
 }
 
 double FieldEvaluator::operator()(const Eigen::Vector2d& p) const {
   double v = 0.0;
   for (std::size_t i = 0; i < scale_.size(); ++i) {
-    if (scale_[i] > 0.0) v += scale_[i] * term_value(definition_->terms[i].shape, context_, p);
+    if (scale_[i] > 0.0) v += scale_[i] * terms_[i](p);
   }
   return v;
 }
 
 double FieldEvaluator::contribution(std::size_t term, const Eigen::Vector2d& p) const {
   if (term >= scale_.size() || scale_[term] == 0.0) return 0.0;
-  return scale_[term] * term_value(definition_->terms[term].shape, context_, p);
+  return scale_[term] * terms_[term](p);
 }
 
 }  // namespace csf::fields

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
 
+#include "csf/fields/bound_term.hpp"
 #include "csf/fields/terms.hpp"
 
 namespace {
@@ -50,6 +52,33 @@ TEST(Terms, EveryKindStaysInTheUnitInterval) {
       const double v = term_value(shape, c, p);
       ASSERT_GE(v, 0.0) << "kind " << shape.index() << " at " << p.transpose();
       ASSERT_LE(v, 1.0) << "kind " << shape.index() << " at " << p.transpose();
+    }
+  }
+}
+
+// A bound term copies what it needs from the situation: changed or gone afterwards, the term
+// still has the values of the situation it was bound to.
+TEST(Terms, ABoundTermKeepsTheSituationItWasBoundTo) {
+  const std::vector<TermShape> shapes{f::BallDistance{},
+                                      f::BallPoint{},
+                                      f::RepelPlayers{},
+                                      f::Behind{},
+                                      f::Central{.follow_ball = 0.5},
+                                      f::ActivePath{},
+                                      f::BehindAsideActive{},
+                                      f::PassOffer{}};
+  const Situation original = four_players();
+  const std::vector<Vector2d> points{{-2.0, 0.3}, {0.2, 1.4}, {1.5, -0.6}, {-3.1, -1.9}};
+  for (const auto& shape : shapes) {
+    auto changing = std::make_unique<Situation>(original);
+    const f::BoundTerm bound(shape, context_of(*changing, 0.3));
+    changing->ball = {-3.0, -2.0};
+    changing->teammates.clear();
+    changing->opponents.front().pose = {0.0, 0.0, 0.0};
+    changing.reset();
+    for (const auto& p : points) {
+      EXPECT_DOUBLE_EQ(bound(p), term_value(shape, context_of(original, 0.3), p))
+          << "kind " << shape.index() << " at " << p.transpose();
     }
   }
 }

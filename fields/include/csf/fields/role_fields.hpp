@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "csf/fields/bound_term.hpp"
 #include "csf/fields/field_definition.hpp"
 
 namespace csf::fields {
@@ -32,7 +33,7 @@ LoadedRoleFields load_role_fields(const std::filesystem::path& dir);
 
 /// A field evaluated in one situation: the normalised weighted sum of its terms,
 /// Σ wᵢ·gᵢ·tᵢ(p) / Σ wᵢ·gᵢ ∈ [0, 1], gᵢ the phase gate of term i. Keeps references to both
-/// arguments: they must outlive it.
+/// arguments: they must outlive it. The terms are bound to the situation once (BoundTerm).
 class FieldEvaluator {
  public:
   FieldEvaluator(const FieldDefinition& definition, const Situation& situation);
@@ -45,7 +46,8 @@ class FieldEvaluator {
  private:
   const FieldDefinition* definition_;
   TermContext context_;
-  std::vector<double> scale_;  // wᵢ·gᵢ / Σ wⱼ·gⱼ
+  std::vector<double> scale_;     // wᵢ·gᵢ / Σ wⱼ·gⱼ
+  std::vector<BoundTerm> terms_;  // the definition's terms, bound to the situation
 };
 
 }  // namespace csf::fields

@@ -113,10 +113,14 @@ struct TermContext {
   double offence = 0.0;  // t of Phase, for the ball's position
 };
 
-/// The term's value at p, in [0, 1].
+/// The term's value at p, in [0, 1]. For many positions in one situation, bind the term once
+/// (BoundTerm, bound_term.hpp).
 double term_value(const TermShape& shape, const TermContext& context, const Eigen::Vector2d& p);
 
-/// 3s² − 2s³ for s clamped to [0, 1].
-double smoothstep(double s);
+/// 3s² − 2s³ for s clamped to [0, 1]. Inline: the terms call it for every candidate position.
+inline double smoothstep(double s) {
+  s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+  return s * s * (3.0 - 2.0 * s);
+}
 
 }  // namespace csf::fields
