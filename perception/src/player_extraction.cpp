@@ -27,14 +27,19 @@ double distance_to_segment(const Eigen::Vector2d& p, const StaticSegment& s) {
   return (p - (s.a + u * d)).norm();
 }
 
-double cluster_width(const std::vector<Eigen::Vector2d>& points) {
-  double w = 0.0;
+// The largest distance between two points, or anything above `limit` once it is exceeded
+// (such a cluster is dropped, whatever its width): quadratic in the points, so squared
+// distances, one square root.
+double cluster_width(const std::vector<Eigen::Vector2d>& points, double limit) {
+  const double limit2 = limit * limit;
+  double w2 = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     for (std::size_t j = i + 1; j < points.size(); ++j) {
-      w = std::max(w, (points[i] - points[j]).norm());
+      w2 = std::max(w2, (points[i] - points[j]).squaredNorm());
     }
+    if (w2 > limit2) break;
   }
-  return w;
+  return std::sqrt(w2);
 }
 
 }  // namespace
@@ -87,15 +92,77 @@ PlayerExtractor::PlayerExtractor(std::vector<StaticSegment> segments,
                               i, r));
     }
   }
+  build_index();
+}
+
+void PlayerExtractor::build_index() {
+  index_ = {};
+  if (segments_.empty() && circles_.empty()) return;
+  const double tol = config_.static_tolerance;
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
+  double x_max = -x_min, y_max = -x_min;
+  const auto grow = [&](const Eigen::Vector2d& p, double r) {
+    x_min = std::min(x_min, p.x() - r), x_max = std::max(x_max, p.x() + r);
+    y_min = std::min(y_min, p.y() - r), y_max = std::max(y_max, p.y() + r);
+  };
+  for (const auto& seg : segments_) grow(seg.a, tol), grow(seg.b, tol);
+  for (const auto& c : circles_) grow(c.centre, c.radius + tol);
+  if (!(std::isfinite(x_min) && std::isfinite(x_max) && std::isfinite(y_min) &&
+        std::isfinite(y_max))) {
+    return;  // no index: is_static tests every obstacle
+  }
+  // 0.25 m cells, coarser for a huge extent: at most ~64k cells.
+  constexpr double kCell = 0.25;
+  constexpr double kMaxCells = 65536.0;
+  const double w = x_max - x_min, h = y_max - y_min;
+  const double cell = std::max({kCell, std::sqrt(w * h / kMaxCells), 1e-6});
+  CellIndex& ix = index_;
+  ix.x_min = x_min, ix.y_min = y_min, ix.cell = cell;
+  ix.columns = static_cast<int>(std::floor(w / cell)) + 1;
+  ix.rows = static_cast<int>(std::floor(h / cell)) + 1;
+  // An obstacle belongs to a cell if it can be within the tolerance of some point of it: within
+  // tolerance + half the cell's diagonal of its centre (a superset; is_static tests exactly).
+  const double reach = tol + cell * std::sqrt(0.5) + 1e-9;
+  ix.first.reserve(static_cast<std::size_t>(ix.columns) * ix.rows + 1);
+  for (int row = 0; row < ix.rows; ++row) {
+    for (int col = 0; col < ix.columns; ++col) {
+      ix.first.push_back(static_cast<std::uint32_t>(ix.obstacles.size()));
+      const Eigen::Vector2d centre(x_min + (col + 0.5) * cell, y_min + (row + 0.5) * cell);
+      for (std::size_t k = 0; k < segments_.size(); ++k) {
+        if (distance_to_segment(centre, segments_[k]) <= reach) {
+          ix.obstacles.push_back(static_cast<std::uint32_t>(k));
+        }
+      }
+      for (std::size_t k = 0; k < circles_.size(); ++k) {
+        if ((centre - circles_[k].centre).norm() - circles_[k].radius <= reach) {
+          ix.obstacles.push_back(static_cast<std::uint32_t>(segments_.size() + k));
+        }
+      }
+    }
+  }
+  ix.first.push_back(static_cast<std::uint32_t>(ix.obstacles.size()));
 }
 
 bool PlayerExtractor::is_static(const Eigen::Vector2d& p) const {
   const double tol = config_.static_tolerance;
-  for (const auto& s : segments_) {
-    if (distance_to_segment(p, s) <= tol) return true;
+  const auto near_obstacle = [&](std::size_t k) {
+    if (k < segments_.size()) return distance_to_segment(p, segments_[k]) <= tol;
+    const StaticCircle& c = circles_[k - segments_.size()];
+    return (p - c.centre).norm() - c.radius <= tol;
+  };
+  const CellIndex& ix = index_;
+  if (ix.first.empty()) {
+    for (std::size_t k = 0; k < segments_.size() + circles_.size(); ++k) {
+      if (near_obstacle(k)) return true;
+    }
+    return false;
   }
-  for (const auto& c : circles_) {
-    if ((p - c.centre).norm() - c.radius <= tol) return true;
+  const double fx = (p.x() - ix.x_min) / ix.cell, fy = (p.y() - ix.y_min) / ix.cell;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < ix.columns && fy < ix.rows)) return false;  // or NaN
+  const auto cell =
+      static_cast<std::size_t>(static_cast<int>(fy) * ix.columns + static_cast<int>(fx));
+  for (std::uint32_t i = ix.first[cell]; i < ix.first[cell + 1]; ++i) {
+    if (near_obstacle(ix.obstacles[i])) return true;
   }
   return false;
 }
@@ -125,7 +192,7 @@ std::vector<model::PlayerPercept> PlayerExtractor::extract_global(
   std::vector<model::PlayerPercept> out;
   for (const auto& c : clusters) {
     if (static_cast<int>(c.size()) < config_.min_points) continue;
-    const double width = cluster_width(c);
+    const double width = cluster_width(c, config_.max_width);
     if (width > config_.max_width) continue;
     Eigen::Vector2d cog = Eigen::Vector2d::Zero();
     for (const auto& p : c) cog += p;

@@ -152,6 +152,45 @@ TEST(PlayerExtraction, PolesOf2002FieldGiveNoPercepts) {
   EXPECT_GT(no_poles.extract(suite.laser(0, kNow), a_view).players.size(), 0u);
 }
 
+// is_static looks only at the obstacles its cell index lists for the point's cell. It must say
+// what testing every obstacle says: on a fine lattice over both fields and beyond their edges
+// (off the index), at points exactly the tolerance from a wall, and for a non-finite point.
+TEST(PlayerExtraction, IsStaticAgreesWithTestingEveryObstacle) {
+  for (const auto& field : {csf::sim::Field::rules_2001(), csf::sim::Field::rules_2002()}) {
+    const auto segments = segments_of(field);
+    const auto circles = circles_of(field);
+    const PlayerExtractor extractor(segments, circles, {});
+    const double tol = extractor.config().static_tolerance;
+    const auto reference = [&](const Eigen::Vector2d& p) {
+      for (const auto& s : segments) {
+        const Eigen::Vector2d d = s.b - s.a;
+        const double u = std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((p - (s.a + u * d)).norm() <= tol) return true;
+      }
+      for (const auto& c : circles) {
+        if ((p - c.centre).norm() - c.radius <= tol) return true;
+      }
+      return false;
+    };
+    int static_points = 0, points = 0;
+    for (double x = -6.5; x <= 6.5; x += 0.0137) {
+      for (double y = -4.0; y <= 4.0; y += 0.0131) {
+        const Eigen::Vector2d p(x, y);
+        ASSERT_EQ(extractor.is_static(p), reference(p)) << x << ", " << y;
+        static_points += reference(p) ? 1 : 0;
+        ++points;
+      }
+    }
+    EXPECT_GT(static_points, points / 50);  // the lattice does meet the walls
+    const auto wall = field.wall_blocks().front();
+    const Eigen::Vector2d corner(wall.x_min, wall.y_min);
+    EXPECT_TRUE(extractor.is_static(corner - Eigen::Vector2d(tol - 1e-9, 0.0)));
+    EXPECT_FALSE(extractor.is_static(corner - Eigen::Vector2d(tol + 1e-6, 0.0)));
+    EXPECT_FALSE(extractor.is_static({std::nan(""), 0.0}));
+    EXPECT_FALSE(extractor.is_static({1e300, -1e300}));
+  }
+}
+
 TEST(PlayerExtraction, BallIsNeverAPercept) {
   const auto field = csf::sim::Field::rules_2001();
   csf::sim::World world(world_config(field));

@@ -117,9 +117,22 @@ class PlayerExtractor {
   const PlayerExtractionConfig& config() const { return config_; }
 
  private:
+  // A uniform grid over the static obstacles, grown by static_tolerance: each cell lists the
+  // obstacles that can come within the tolerance of a point in it, so is_static tests those
+  // only (a scan has hundreds of points and a field dozens of walls). Points off the grid are
+  // farther than the tolerance from everything.
+  struct CellIndex {
+    double x_min = 0.0, y_min = 0.0, cell = 1.0;
+    int columns = 0, rows = 0;
+    std::vector<std::uint32_t> first;      // per cell, into `obstacles`; one more at the end
+    std::vector<std::uint32_t> obstacles;  // < segments_.size(): a segment, else a circle
+  };
+  void build_index();
+
   std::vector<StaticSegment> segments_;
   std::vector<StaticCircle> circles_;
   PlayerExtractionConfig config_;
+  CellIndex index_;
 };
 
 struct ObjectDifferentiatorConfig {
