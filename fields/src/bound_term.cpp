@@ -89,7 +89,13 @@ struct Bind {
     Vector2d on = c.area.opponent_goal() - s.ball;
     const double n = on.norm();
     on = n > 1e-9 ? Vector2d(on / n) : Vector2d(1.0, 0.0);
-    b.path = bound::ActivePath::Path{active->pose.position(), s.ball, s.ball + t.beyond_ball * on};
+    bound::ActivePath::Path& path = b.path.emplace();
+    path.active = active->pose.position();
+    path.ball = s.ball;
+    path.beyond = s.ball + t.beyond_ball * on;
+    const Vector2d grown = Vector2d::Constant(t.width);
+    path.low = path.active.cwiseMin(path.ball).cwiseMin(path.beyond) - grown;
+    path.high = path.active.cwiseMax(path.ball).cwiseMax(path.beyond) + grown;
     return b;
   }
 
@@ -163,6 +169,11 @@ struct Evaluate {
 
   double operator()(const bound::ActivePath& t) const {
     if (!t.path) return 1.0;
+    // Farther than `width` from the paths' bounding box is farther from the paths: smoothstep 1.
+    if (p.x() < t.path->low.x() || p.y() < t.path->low.y() || p.x() > t.path->high.x() ||
+        p.y() > t.path->high.y()) {
+      return 1.0;
+    }
     const double d = std::min(segment_distance(p, t.path->active, t.path->ball),
                               segment_distance(p, t.path->ball, t.path->beyond));
     return smoothstep(d / t.width);
@@ -195,6 +206,13 @@ BoundTerm::BoundTerm(const TermShape& shape, const TermContext& context)
 
 double BoundTerm::operator()(const Eigen::Vector2d& p) const {
   return std::visit(Evaluate{p}, term_);
+}
+
+Dependence BoundTerm::dependence() const {
+  if (std::holds_alternative<bound::Behind>(term_) || std::holds_alternative<bound::OwnHalf>(term_))
+    return Dependence::x;
+  if (std::holds_alternative<bound::Central>(term_)) return Dependence::y;
+  return Dependence::xy;
 }
 
 }  // namespace csf::fields

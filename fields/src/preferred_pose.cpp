@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace csf::fields {
 namespace {
@@ -49,13 +50,19 @@ PreferredPose preferred_pose(const FieldEvaluator& field) {
   const double res = def.search.resolution;
   const int nx = steps(box.x_max - box.x_min, res), ny = steps(box.y_max - box.y_min, res);
 
+  // The grid points, clamped into the box (the last ones could overshoot by rounding).
+  std::vector<double> xs, ys;
+  for (int ix = 0; ix <= nx; ++ix)
+    xs.push_back(std::clamp(box.x_min + ix * res, box.x_min, box.x_max));
+  for (int iy = 0; iy <= ny; ++iy)
+    ys.push_back(std::clamp(box.y_min + iy * res, box.y_min, box.y_max));
+  const std::vector<double> values = field.grid(xs, ys);
   Vector2d best(box.x_min, box.y_min);
   double best_value = -1.0;
-  for (int iy = 0; iy <= ny; ++iy) {
-    for (int ix = 0; ix <= nx; ++ix) {
-      const Vector2d p = box.clamp({box.x_min + ix * res, box.y_min + iy * res});
-      const double v = field(p);
-      if (v > best_value) best_value = v, best = p;
+  for (std::size_t iy = 0; iy < ys.size(); ++iy) {
+    for (std::size_t ix = 0; ix < xs.size(); ++ix) {
+      const double v = values[iy * xs.size() + ix];
+      if (v > best_value) best_value = v, best = {xs[ix], ys[iy]};
     }
   }
   // Pattern search: the grid's best cell is within a cell of the true optimum if the field is
@@ -104,13 +111,10 @@ FieldGrid sample_field(const FieldEvaluator& field, double cell) {
   grid.y_min = -a.width / 2;
   grid.columns = static_cast<int>(std::ceil(a.length / cell - 1e-9));
   grid.rows = static_cast<int>(std::ceil(a.width / cell - 1e-9));
-  grid.values.reserve(static_cast<std::size_t>(grid.columns) * grid.rows);
-  for (int iy = 0; iy < grid.rows; ++iy) {
-    for (int ix = 0; ix < grid.columns; ++ix) {
-      grid.values.push_back(
-          field(Vector2d(grid.x_min + (ix + 0.5) * cell, grid.y_min + (iy + 0.5) * cell)));
-    }
-  }
+  std::vector<double> xs, ys;
+  for (int ix = 0; ix < grid.columns; ++ix) xs.push_back(grid.x_min + (ix + 0.5) * cell);
+  for (int iy = 0; iy < grid.rows; ++iy) ys.push_back(grid.y_min + (iy + 0.5) * cell);
+  grid.values = field.grid(xs, ys);
   return grid;
 }
 

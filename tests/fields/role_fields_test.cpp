@@ -159,3 +159,41 @@ TEST(RoleFields, AllThreePosesFromOnePlayersView) {
 }
 
 }  // namespace
+
+// The grid search takes the field's values from FieldEvaluator::grid, which computes x-only and
+// y-only terms once per column or row: every value must be the one operator() gives at that
+// point, bit for bit, for each shipped field in each shipped scene and for each role's player.
+namespace {
+
+TEST(FieldEvaluator, GridValuesAreExactlyThePointValues) {
+  const std::vector<double> xs{-4.2, -3.3, -1.01, 0.0, 0.77, 2.5, 4.2};
+  const std::vector<double> ys{-2.2, -0.4, 0.0, 1.3, 2.2};
+  for (const std::string scene_name :
+       {"ball_own_half", "ball_opponent_half", "ball_near_wall", "fig9_11"}) {
+    auto parsed = f::parse_scene_file(kData + "/scenes/" + scene_name + ".toml");
+    ASSERT_TRUE(parsed.ok()) << scene_name;
+    for (const Role role : {Role::active, Role::strategic, Role::support}) {
+      const auto player = parsed.scene->player_for(role);
+      ASSERT_TRUE(player.has_value());
+      const f::Situation situation = parsed.scene->situation_of(*player);
+      for (const Role field : {Role::active, Role::strategic, Role::support}) {
+        const f::FieldEvaluator evaluator(*fields().of(field), situation);
+        const std::vector<double> values = evaluator.grid(xs, ys);
+        ASSERT_EQ(values.size(), xs.size() * ys.size());
+        for (std::size_t iy = 0; iy < ys.size(); ++iy) {
+          for (std::size_t ix = 0; ix < xs.size(); ++ix) {
+            EXPECT_EQ(values[iy * xs.size() + ix], evaluator({xs[ix], ys[iy]}))
+                << scene_name << ", field " << csf::model::to_string(field) << " at " << xs[ix]
+                << ", " << ys[iy];
+          }
+        }
+      }
+    }
+  }
+  const f::Situation nobody;
+  const f::FieldEvaluator evaluator(fields().strategic, nobody);
+  EXPECT_TRUE(evaluator.grid({}, ys).empty());
+  EXPECT_TRUE(evaluator.grid(xs, {}).empty());
+}
+
+}  // namespace

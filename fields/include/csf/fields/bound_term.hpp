@@ -41,6 +41,7 @@ struct Central {
 struct ActivePath {
   struct Path {
     Eigen::Vector2d active, ball, beyond;
+    Eigen::Vector2d low, high;  // their bounding box grown by `width`
   };
   std::optional<Path> path;  // none: no active teammate, the term is 1 everywhere
   double width;
@@ -62,12 +63,17 @@ using Term = std::variant<Ring, BallPoint, Repel, Behind, OwnHalf, Central, Acti
 
 }  // namespace bound
 
+/// Which coordinates of the candidate a bound term's value depends on: a grid search computes an
+/// x-only term once per column and a y-only term once per row.
+enum class Dependence { x, y, xy };
+
 class BoundTerm {
  public:
   /// Keeps no reference to its arguments.
   BoundTerm(const TermShape& shape, const TermContext& context);
   /// The term's value at p, in [0, 1].
   double operator()(const Eigen::Vector2d& p) const;
+  Dependence dependence() const;
 
  private:
   bound::Term term_;

@@ -38,6 +38,10 @@ class FieldEvaluator {
  public:
   FieldEvaluator(const FieldDefinition& definition, const Situation& situation);
   double operator()(const Eigen::Vector2d& p) const;
+  /// The field at every point (xs[i], ys[j]), row by row (index j·|xs| + i): exactly the values
+  /// of operator(), with each x-only term computed once per column and each y-only term once
+  /// per row.
+  std::vector<double> grid(const std::vector<double>& xs, const std::vector<double>& ys) const;
   /// The term's contribution wᵢ·gᵢ·tᵢ(p) / Σ wⱼ·gⱼ, for explaining a value.
   double contribution(std::size_t term, const Eigen::Vector2d& p) const;
   const FieldDefinition& definition() const { return *definition_; }
