@@ -1,14 +1,16 @@
-// FCL models the plane as a slab: every obstacle is a vertical prism (cylinder, box) much
-// taller than the robot, all centred on z = 0. The robot is a cylinder (a position) or a capsule
-// lying in the plane z = 0 (a straight motion); its z = 0 slice is also its projection, so a 3-D
-// contact happens exactly when the 2-D shapes overlap.
+// FCL models the plane in 3-D: every shape is centred on z = 0. A wall is a vertical box much
+// taller than the robot; a disc obstacle is a sphere of the disc's radius; the robot is a sphere
+// (a position) or a capsule lying in the plane z = 0 (a straight motion). Spheres and the capsule
+// meet exactly when their z = 0 slices, the 2-D shapes, overlap (the nearest points of two
+// shapes centred in the plane lie in the plane), and so do they and a box that reaches through
+// the plane; and FCL decides sphere–sphere and sphere–capsule in closed form, without GJK.
 #include "collision_checker.hpp"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <vector>
@@ -16,7 +18,7 @@
 namespace csf::planning::detail {
 namespace {
 
-// Obstacles are twice as tall as anything the robot can be, so no contact is missed in z.
+// Walls are far taller than anything the robot can be, so no contact is missed in z.
 constexpr double kObstacleHeight = 10.0;  // m
 
 fcl::Transform3d planar(const Eigen::Vector2d& p) {
@@ -30,7 +32,7 @@ fcl::Transform3d planar(const Eigen::Vector2d& p) {
 struct CollisionChecker::Fcl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
   fcl::DynamicAABBTreeCollisionManagerd manager;
-  std::shared_ptr<fcl::Cylinderd> robot;
+  std::shared_ptr<fcl::Sphered> robot;
 
   bool collides(fcl::CollisionObjectd& probe) const {
     if (obstacles.empty()) return false;
@@ -44,7 +46,7 @@ struct CollisionChecker::Fcl {
 CollisionChecker::CollisionChecker(const Scene& scene, double radius)
     : fcl_(std::make_unique<Fcl>()), bounds_(scene.bounds), radius_(radius) {
   for (const Disc& d : scene.obstacles) {
-    auto shape = std::make_shared<fcl::Cylinderd>(d.radius, kObstacleHeight);
+    auto shape = std::make_shared<fcl::Sphered>(d.radius);
     fcl_->obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(shape, planar(d.centre)));
   }
   for (const Block& b : scene.walls) {
@@ -59,7 +61,7 @@ CollisionChecker::CollisionChecker(const Scene& scene, double radius)
     fcl_->manager.registerObject(o.get());
   }
   fcl_->manager.setup();
-  fcl_->robot = std::make_shared<fcl::Cylinderd>(radius, 1.0);
+  fcl_->robot = std::make_shared<fcl::Sphered>(radius);
 }
 
 CollisionChecker::~CollisionChecker() = default;
