@@ -30,6 +30,10 @@ namespace {
 // Share of the budget the search may use; simplification gets the rest. RRT* uses all of its
 // share (it keeps improving), so without a reserve its path would never be shortened.
 constexpr double kSearchShare = 0.8;
+// Share of the search (its time, or its iterations) before `hopeless` is asked. In matches the
+// median successful search took 0.21 ms of the 4 ms share, and 28 of 29 searches that found
+// nothing had an enclosed end, which a flood fill proves in 35–155 µs.
+constexpr double kFirstPhaseShare = 0.2;
 // Step of the one check that must sample (where along a blocked motion it stops): OMPL's
 // lastValid variant, used by some planners. Plain motion checks are exact (a capsule).
 constexpr double kLastValidStep = 0.02;  // m
@@ -98,7 +102,8 @@ bool seed_ompl(std::uint32_t seed) {
 
 std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block& bounds,
                                     const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                    PlannerKind kind, double budget_s, int max_iterations) {
+                                    PlannerKind kind, double budget_s, int max_iterations,
+                                    const std::function<bool()>& hopeless) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(budget_s));
@@ -137,11 +142,28 @@ std::optional<Polyline> sample_path(const CollisionChecker& checker, const Block
     return ob::PlannerTerminationCondition(
         [calls = std::make_shared<std::atomic<int>>(0), limit] { return ++*calls > limit; });
   };
+  // The search's end: a point in time, or a number of iterations split between the phases.
   const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
-  const ob::PlannerStatus status = planner->solve(
-      max_iterations > 0
-          ? counted(max_iterations)
-          : ob::timedPlannerTerminationCondition(std::max(0.0, left_s * kSearchShare)));
+  const auto search_end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(std::max(0.0, left_s * kSearchShare)));
+  const int first_iterations =
+      std::max(1, static_cast<int>(std::lround(max_iterations * kFirstPhaseShare)));
+  const auto phase = [&](bool first) {
+    if (max_iterations > 0) {
+      return counted(first ? first_iterations : std::max(0, max_iterations - first_iterations));
+    }
+    const double until_end = std::chrono::duration<double>(search_end - Clock::now()).count();
+    return ob::timedPlannerTerminationCondition(
+        std::max(0.0, first ? left_s * kSearchShare * kFirstPhaseShare : until_end));
+  };
+  // OMPL's planners keep their trees (roadmap) between solve() calls: the second phase goes on
+  // from where the first stopped. RRT* has it either way: it improves its path for as long as
+  // it may.
+  ob::PlannerStatus status = planner->solve(phase(true));
+  const bool found = status == ob::PlannerStatus::EXACT_SOLUTION;
+  if (!found && hopeless && hopeless()) return std::nullopt;
+  if (!found || kind == PlannerKind::rrt_star) status = planner->solve(phase(false));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
   og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();

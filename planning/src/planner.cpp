@@ -1,5 +1,6 @@
 #include "csf/planning/planner.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -63,15 +64,26 @@ PlanResult PathPlanner::plan(const Scene& scene, const Eigen::Vector2d& start,
   }
 
   ++stats_.sampling_runs;
+  // The flood fill runs once: early, when the search's first phase found nothing (an enclosed
+  // end then stops the search instead of spending the budget), or after the whole search.
+  std::optional<detail::Reachability> reach;
+  const auto fill = [&] {
+    reach = detail::reachability(checker, scene.bounds, start, goal, config_.reachability_cell,
+                                 config_.reachability_max_cells);
+    return *reach == detail::Reachability::separated;
+  };
+  const auto enclosed = [&] {
+    const bool separated = fill();
+    ++(separated ? stats_.enclosed : stats_.continued);
+    return separated;
+  };
   if (auto path = detail::sample_path(checker, scene.bounds, start, goal, config_.planner,
-                                      config_.time_budget_s, config_.max_iterations))
+                                      config_.time_budget_s, config_.max_iterations, enclosed))
     return Path{std::move(*path), PathKind::sampled};
 
-  const auto reach =
-      detail::reachability(checker, scene.bounds, start, goal, config_.reachability_cell,
-                           config_.reachability_max_cells);
-  return fail(reach == detail::Reachability::separated ? PlanError::unreachable
-                                                       : PlanError::timeout);
+  if (!reach) fill();
+  return fail(*reach == detail::Reachability::separated ? PlanError::unreachable
+                                                        : PlanError::timeout);
 }
 
 bool PathPlanner::path_free(const Scene& scene, const Polyline& path) const {

@@ -95,6 +95,45 @@ TEST(PathPlanner, EnclosedTargetIsReportedUnreachable) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error(), PlanError::unreachable);
   EXPECT_EQ(planner.stats().failures, 1u);
+  EXPECT_EQ(planner.stats().enclosed, 1u);  // told after the search's first phase
+}
+
+// An enclosed goal must not cost the whole search: after the first phase found nothing, the
+// flood fill proves the goal enclosed and the query ends. Here the rest would be a million
+// iterations with no time limit worth mentioning.
+TEST(PathPlanner, AnEnclosedGoalEndsTheSearchAfterItsFirstPhase) {
+  test::seed();
+  PlannerConfig c;
+  c.time_budget_s = 1000.0;
+  c.max_iterations = 1'000'000;
+  PathPlanner planner(c);
+  const PlanResult r = planner.plan(ring_scene({2.0, 0.0}), {-2.0, 0.0}, {2.0, 0.0});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error(), PlanError::unreachable);
+  EXPECT_EQ(planner.stats().enclosed, 1u);
+  EXPECT_EQ(planner.stats().continued, 0u);
+}
+
+// A reachable goal the first phase did not get to is searched for further: with 5 iterations
+// the first phase has 1, which never gets round the wall (AnIterationBoundReplacesTheClock);
+// the fill finds the goal reachable, the other 4 go on. With 5000 the search still finds the
+// way, whichever phase it ends in.
+TEST(PathPlanner, AReachableGoalIsSearchedForAfterAFruitlessFirstPhase) {
+  test::seed();
+  PlannerConfig c;
+  c.time_budget_s = 1000.0;
+  c.max_iterations = 5;
+  PathPlanner few(c);
+  const PlanResult r = few.plan(wall_of_robots_scene(), {-2.0, 0.0}, {2.0, 0.0});
+  EXPECT_EQ(few.stats().continued, 1u);
+  EXPECT_EQ(few.stats().enclosed, 0u);
+  if (!r) {
+    EXPECT_EQ(r.error(), PlanError::timeout);
+  }
+  c.max_iterations = 5000;
+  PathPlanner many(c);
+  EXPECT_TRUE(many.plan(wall_of_robots_scene(), {-2.0, 0.0}, {2.0, 0.0}));
+  EXPECT_EQ(many.stats().enclosed, 0u);
 }
 
 TEST(PathPlanner, EnclosedStartIsReportedUnreachable) {
@@ -103,6 +142,7 @@ TEST(PathPlanner, EnclosedStartIsReportedUnreachable) {
   const PlanResult r = planner.plan(ring_scene({-2.0, 1.0}), {-2.0, 1.0}, {3.0, 0.0});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error(), PlanError::unreachable);
+  EXPECT_EQ(planner.stats().enclosed, 1u);
 }
 
 TEST(PathPlanner, ReachableButOutOfTimeIsATimeout) {

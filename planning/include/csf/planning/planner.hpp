@@ -31,8 +31,9 @@ struct PlannerConfig {
   // and load (the time budget then does not bound the query). 0: the time budget alone.
   int max_iterations = 0;
   PlannerKind planner = PlannerKind::rrt_connect;
-  // Grid cell of the flood fill that tells `unreachable` from `timeout` after a failed search,
-  // and the most cells it may visit before it gives up and says `timeout`.
+  // Grid cell of the flood fill that tells `unreachable` from `timeout` when a search has not
+  // found a path (early, see ompl_planner.hpp), and the most cells it may visit before it gives
+  // up and says `timeout`.
   double reachability_cell = 0.05;     // m
   int reachability_max_cells = 10000;  // ≈ 25 m² at 5 cm, ≈ 2.5 ms here
 };
@@ -79,6 +80,8 @@ struct PlannerStats {
   std::uint64_t queries = 0;
   std::uint64_t straight = 0;       // answered with the free straight segment
   std::uint64_t sampling_runs = 0;  // the OMPL planner ran
+  std::uint64_t enclosed = 0;       // searches stopped after their first phase: an end is enclosed
+  std::uint64_t continued = 0;      // searches that went on after a first phase without a path
   std::uint64_t failures = 0;
 };
 
