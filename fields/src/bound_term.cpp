@@ -208,6 +208,44 @@ double BoundTerm::operator()(const Eigen::Vector2d& p) const {
   return std::visit(Evaluate{p}, term_);
 }
 
+void BoundTerm::accumulate(const std::vector<double>& xs, const std::vector<double>& ys,
+                           double weight, std::vector<double>& values) const {
+  const std::size_t nx = xs.size(), ny = ys.size();
+  if (nx == 0 || ny == 0) return;
+  const Dependence depends = dependence();
+  std::visit(
+      [&](const auto& term) {
+        const auto at = [&](double x, double y) {
+          const Vector2d p(x, y);
+          return Evaluate{p}(term);
+        };
+        switch (depends) {
+          case Dependence::x: {
+            std::vector<double> column(nx);
+            for (std::size_t ix = 0; ix < nx; ++ix) column[ix] = weight * at(xs[ix], ys[0]);
+            for (std::size_t iy = 0; iy < ny; ++iy) {
+              for (std::size_t ix = 0; ix < nx; ++ix) values[iy * nx + ix] += column[ix];
+            }
+            break;
+          }
+          case Dependence::y:
+            for (std::size_t iy = 0; iy < ny; ++iy) {
+              const double v = weight * at(xs[0], ys[iy]);
+              for (std::size_t ix = 0; ix < nx; ++ix) values[iy * nx + ix] += v;
+            }
+            break;
+          case Dependence::xy:
+            for (std::size_t iy = 0; iy < ny; ++iy) {
+              for (std::size_t ix = 0; ix < nx; ++ix) {
+                values[iy * nx + ix] += weight * at(xs[ix], ys[iy]);
+              }
+            }
+            break;
+        }
+      },
+      term_);
+}
+
 Dependence BoundTerm::dependence() const {
   if (std::holds_alternative<bound::Behind>(term_) || std::holds_alternative<bound::OwnHalf>(term_))
     return Dependence::x;

@@ -95,36 +95,10 @@ double FieldEvaluator::operator()(const Eigen::Vector2d& p) const {
 
 std::vector<double> FieldEvaluator::grid(const std::vector<double>& xs,
                                          const std::vector<double>& ys) const {
-  const std::size_t nx = xs.size(), ny = ys.size();
-  std::vector<double> values(nx * ny, 0.0);
-  if (nx == 0 || ny == 0) return values;
-  std::vector<double> line;
+  std::vector<double> values(xs.size() * ys.size(), 0.0);
   // Term by term, in the order operator() sums them: every point gets the same sum.
   for (std::size_t i = 0; i < scale_.size(); ++i) {
-    if (!(scale_[i] > 0.0)) continue;
-    const BoundTerm& term = terms_[i];
-    const double w = scale_[i];
-    switch (term.dependence()) {
-      case Dependence::x:
-        line.resize(nx);
-        for (std::size_t ix = 0; ix < nx; ++ix) line[ix] = w * term({xs[ix], ys[0]});
-        for (std::size_t iy = 0; iy < ny; ++iy) {
-          for (std::size_t ix = 0; ix < nx; ++ix) values[iy * nx + ix] += line[ix];
-        }
-        break;
-      case Dependence::y:
-        for (std::size_t iy = 0; iy < ny; ++iy) {
-          const double v = w * term({xs[0], ys[iy]});
-          for (std::size_t ix = 0; ix < nx; ++ix) values[iy * nx + ix] += v;
-        }
-        break;
-      case Dependence::xy:
-        for (std::size_t iy = 0; iy < ny; ++iy) {
-          for (std::size_t ix = 0; ix < nx; ++ix)
-            values[iy * nx + ix] += w * term({xs[ix], ys[iy]});
-        }
-        break;
-    }
+    if (scale_[i] > 0.0) terms_[i].accumulate(xs, ys, scale_[i], values);
   }
   return values;
 }

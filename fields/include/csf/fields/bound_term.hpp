@@ -74,6 +74,11 @@ class BoundTerm {
   /// The term's value at p, in [0, 1].
   double operator()(const Eigen::Vector2d& p) const;
   Dependence dependence() const;
+  /// values[j·|xs| + i] += weight · term(xs[i], ys[j]) for every grid point, the term's kind
+  /// dispatched once, an x-only term computed once per column, a y-only one once per row. The
+  /// same values as the calls point by point. `values` must have |xs|·|ys| entries.
+  void accumulate(const std::vector<double>& xs, const std::vector<double>& ys, double weight,
+                  std::vector<double>& values) const;
 
  private:
   bound::Term term_;
