@@ -6,10 +6,13 @@
 //
 //   build/release/bin/match_bench [SECONDS] [SEED]    (default 120 s, seed 1)
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,14 +20,52 @@
 #include <csf/cycle_stages.hpp>
 #include <csf/match/match.hpp>
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: match_bench [SECONDS] [SEED]\n"
+    "  plays one half of SECONDS simulated seconds (default 120) with SEED (default 1) and\n"
+    "  prints the throughput and the cycle broken down by stage and component as JSON\n";
+
+// A whole argument as a number, or nothing (std::atof would read "--help" as 0).
+template <class T>
+std::optional<T> number(const char* text) {
+  T value{};
+  const char* end = text + std::strlen(text);
+  const auto [ptr, ec] = std::from_chars(text, end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 3 ||
+      (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0))) {
+    std::fputs(kUsage, argc > 3 ? stderr : stdout);
+    return argc > 3 ? 2 : 0;
+  }
   csf::match::MatchOptions options;
-  options.half_seconds = argc > 1 ? std::atof(argv[1]) : 120.0;
-  options.seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  const auto seconds = argc > 1 ? number<double>(argv[1]) : std::optional<double>(120.0);
+  const auto seed = argc > 2 ? number<std::uint64_t>(argv[2]) : std::optional<std::uint64_t>(1);
+  if (!seconds || !(*seconds > 0.0) || !seed) {
+    std::fprintf(stderr, "match_bench: SECONDS must be a positive number and SEED a whole one\n%s",
+                 kUsage);
+    return 2;
+  }
+  options.half_seconds = *seconds;
+  options.seed = *seed;
   options.halves = 1;
   options.networks = CSF_NETWORKS_DIR;
   options.plugin_dirs = {CSF_BUILD_PLUGIN_DIR};
-  csf::match::Match match(options);
+  std::optional<csf::match::Match> built;
+  try {
+    built.emplace(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "match_bench: %s\n", e.what());
+    return 1;
+  }
+  csf::match::Match& match = *built;
   const auto start = std::chrono::steady_clock::now();
   while (match.step()) {
   }
