@@ -29,11 +29,16 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& v, double c, double s) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
-// One weighted residual: a scan point (robot frame) against a model line.
-struct Residual {
-  Eigen::Vector2d point;
-  double weight;
-  int model;
+// The weighted scan points (robot frame) of one line associated with a model line, kept as
+// their weight, weighted mean and scatter about the mean: every sum the normal equations need
+// of a residual linear in the point follows from these, so a Gauss-Newton round costs one step
+// per line instead of one per point, and centring keeps the sums well conditioned.
+struct LineMoments {
+  int model = -1;
+  double weight = 0.0;                                // Σ w
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();     // Σ w p / Σ w
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();  // Σ w (p − mean)(p − mean)ᵀ
+  int points = 0;
 };
 
 // The normal equations of the point-to-line residuals at a pose.
@@ -140,36 +145,69 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
   result.pose = predicted;
   result.covariance = config_.unobservable_variance * Eigen::Matrix3d::Identity();
 
-  // The residuals of the associated lines: their points, or their end points if they have none.
+  // The moments of the associated lines: of their points, or of their end points if they have
+  // none.
   auto residuals_of = [&](const std::vector<int>& association) {
-    std::vector<Residual> out;
+    std::vector<LineMoments> out;
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const int k = association[i];
       if (k < 0) continue;
       const ExtractedLine& e = lines[i];
+      LineMoments m;
+      m.model = k;
+      const auto add_all = [&](const auto& each) {  // each(f): f(point, weight) for every one
+        each([&](const Eigen::Vector2d& p, double w) {
+          m.weight += w;
+          m.mean += w * p;
+          ++m.points;
+        });
+        m.mean /= m.weight;
+        each([&](const Eigen::Vector2d& p, double w) {
+          const Eigen::Vector2d d = p - m.mean;
+          m.scatter += w * d * d.transpose();
+        });
+      };
       if (!e.points.empty()) {
-        for (const auto& p : e.points) out.push_back({p, 1.0, k});
+        add_all([&](const auto& f) {
+          for (const auto& p : e.points) f(p, 1.0);
+        });
       } else {
         const double w = std::max(e.line.support, 1) / 2.0;
-        out.push_back({e.line.a, w, k});
-        out.push_back({e.line.b, w, k});
+        add_all([&](const auto& f) {
+          f(e.line.a, w);
+          f(e.line.b, w);
+        });
       }
+      out.push_back(m);
     }
     return out;
   };
-  auto system_at = [&](const std::vector<Residual>& residuals, const model::Pose2D& pose) {
+  // The point-to-line residual of a point p is e = a·p + b and its Jacobian J = (nx, ny, d·p),
+  // with a = Rᵀn, d = Rᵀ(ny, −nx) (the derivative by θ), b = n·t − c: linear in p, so the sums
+  // over a line's points are W·f(mean) plus the scatter's quadratic form.
+  auto system_at = [&](const std::vector<LineMoments>& moments, const model::Pose2D& pose) {
     System s;
     const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
-    for (const Residual& r : residuals) {
-      const Normal& m = normals_[static_cast<std::size_t>(r.model)];
-      const Eigen::Vector2d rq = rotate(r.point, c, sn);
-      const double e = m.n.dot(rq + pose.position()) - m.c;
-      const Eigen::Vector3d j(m.n.x(), m.n.y(), m.n.dot(Eigen::Vector2d(-rq.y(), rq.x())));
-      s.h += r.weight * j * j.transpose();
-      s.g += r.weight * e * j;
-      s.sum_wr2 += r.weight * e * e;
-      s.sum_w += r.weight;
-      ++s.count;
+    for (const LineMoments& l : moments) {
+      const Normal& m = normals_[static_cast<std::size_t>(l.model)];
+      const Eigen::Vector2d a = rotate(m.n, c, -sn);
+      const Eigen::Vector2d d = rotate(Eigen::Vector2d(m.n.y(), -m.n.x()), c, -sn);
+      const double b = m.n.dot(pose.position()) - m.c;
+      const double e = a.dot(l.mean) + b;  // the residual at the mean
+      const double j3 = d.dot(l.mean);
+      const double caa = a.dot(l.scatter * a), cad = a.dot(l.scatter * d),
+                   cdd = d.dot(l.scatter * d);
+      const double w = l.weight;
+      const Eigen::Vector2d n = m.n;
+      s.h.topLeftCorner<2, 2>() += w * n * n.transpose();
+      s.h.block<2, 1>(0, 2) += w * j3 * n;
+      s.h.block<1, 2>(2, 0) += w * j3 * n.transpose();
+      s.h(2, 2) += w * j3 * j3 + cdd;
+      s.g.head<2>() += w * e * n;
+      s.g(2) += w * e * j3 + cad;
+      s.sum_wr2 += w * e * e + caa;
+      s.sum_w += w;
+      s.count += l.points;
     }
     return s;
   };
@@ -201,7 +239,7 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
   model::Pose2D pose = predicted;
   for (int round = 1; round <= config_.iterations; ++round) {
     const std::vector<int> association = associate(lines, pose);
-    const std::vector<Residual> residuals = residuals_of(association);
+    const std::vector<LineMoments> residuals = residuals_of(association);
     if (residuals.empty()) return result;  // no_lines, at the prediction
     const Eigen::MatrixXd t = basis_of(unobservable_of(association));
     const System s = system_at(residuals, pose);
@@ -218,7 +256,7 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
 
   // The result at the final pose, with its own association.
   const std::vector<int> association = associate(lines, pose);
-  const std::vector<Residual> residuals = residuals_of(association);
+  const std::vector<LineMoments> residuals = residuals_of(association);
   if (residuals.empty()) return result;
   const Eigen::Vector2d along = unobservable_of(association);
   const Eigen::MatrixXd t = basis_of(along);
