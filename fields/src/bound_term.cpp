@@ -12,13 +12,13 @@ namespace {
 
 using Eigen::Vector2d;
 
-double gaussian(double d, double width) {
-  return width > 0.0 ? std::exp(-d * d / (2.0 * width * width)) : (d == 0.0 ? 1.0 : 0.0);
-}
-
-// gaussian(√d2, width), without the square root.
+// exp(−d² / (2 width²)) from d², without a square root; a zero width is a spike at 0.
 double gaussian_squared(double d2, double width) {
   return width > 0.0 ? std::exp(-d2 / (2.0 * width * width)) : (d2 == 0.0 ? 1.0 : 0.0);
+}
+
+double gaussian(double d, double width) {
+  return gaussian_squared(d * d, width);
 }
 
 double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -40,6 +41,24 @@ struct LineMoments {
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();  // Σ w (p − mean)(p − mean)ᵀ
   int points = 0;
 };
+
+// The moments of points that all have weight w, paired with model line `model`.
+template <class Points>
+LineMoments moments_of(int model, const Points& points, double w) {
+  LineMoments m;
+  m.model = model;
+  for (const Eigen::Vector2d& p : points) {
+    m.weight += w;
+    m.mean += w * p;
+    ++m.points;
+  }
+  m.mean /= m.weight;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d d = p - m.mean;
+    m.scatter += w * d * d.transpose();
+  }
+  return m;
+}
 
 // The normal equations of the point-to-line residuals at a pose.
 struct System {
@@ -147,38 +166,18 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
 
   // The moments of the associated lines: of their points, or of their end points if they have
   // none.
-  auto residuals_of = [&](const std::vector<int>& association) {
+  auto moments_of_lines = [&](const std::vector<int>& association) {
     std::vector<LineMoments> out;
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const int k = association[i];
       if (k < 0) continue;
       const ExtractedLine& e = lines[i];
-      LineMoments m;
-      m.model = k;
-      const auto add_all = [&](const auto& each) {  // each(f): f(point, weight) for every one
-        each([&](const Eigen::Vector2d& p, double w) {
-          m.weight += w;
-          m.mean += w * p;
-          ++m.points;
-        });
-        m.mean /= m.weight;
-        each([&](const Eigen::Vector2d& p, double w) {
-          const Eigen::Vector2d d = p - m.mean;
-          m.scatter += w * d * d.transpose();
-        });
-      };
       if (!e.points.empty()) {
-        add_all([&](const auto& f) {
-          for (const auto& p : e.points) f(p, 1.0);
-        });
+        out.push_back(moments_of(k, e.points, 1.0));
       } else {
         const double w = std::max(e.line.support, 1) / 2.0;
-        add_all([&](const auto& f) {
-          f(e.line.a, w);
-          f(e.line.b, w);
-        });
+        out.push_back(moments_of(k, std::array{e.line.a, e.line.b}, w));
       }
-      out.push_back(m);
     }
     return out;
   };
@@ -239,10 +238,10 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
   model::Pose2D pose = predicted;
   for (int round = 1; round <= config_.iterations; ++round) {
     const std::vector<int> association = associate(lines, pose);
-    const std::vector<LineMoments> residuals = residuals_of(association);
-    if (residuals.empty()) return result;  // no_lines, at the prediction
+    const std::vector<LineMoments> moments = moments_of_lines(association);
+    if (moments.empty()) return result;  // no_lines, at the prediction
     const Eigen::MatrixXd t = basis_of(unobservable_of(association));
-    const System s = system_at(residuals, pose);
+    const System s = system_at(moments, pose);
     const Eigen::MatrixXd h = t.transpose() * s.h * t;
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(h);
     const Eigen::Vector3d step = t * Eigen::VectorXd(-ldlt.solve(t.transpose() * s.g));
@@ -256,11 +255,11 @@ MatchResult LineMatcher::match(const std::vector<ExtractedLine>& lines,
 
   // The result at the final pose, with its own association.
   const std::vector<int> association = associate(lines, pose);
-  const std::vector<LineMoments> residuals = residuals_of(association);
-  if (residuals.empty()) return result;
+  const std::vector<LineMoments> moments = moments_of_lines(association);
+  if (moments.empty()) return result;
   const Eigen::Vector2d along = unobservable_of(association);
   const Eigen::MatrixXd t = basis_of(along);
-  const System s = system_at(residuals, pose);
+  const System s = system_at(moments, pose);
   const double unknowns = static_cast<double>(t.cols());
   const double variance = std::max(config_.min_sigma * config_.min_sigma,
                                    s.sum_wr2 / std::max(1.0, s.sum_w - unknowns));
