@@ -66,6 +66,25 @@ TEST(Eq16, AtTheTargetTheHeadingReplacesTheDirectionOfTravel) {
   EXPECT_NEAR(csf::strategy::pose_utility(t, UtilityConfig{}), 0.900340, 1e-6);
 }
 
+// A player with the ball in its mouth stands 0.27 m in front of its active pose (0.6 m behind
+// the ball, facing the same way). Within the default at_target (0.3 m) it rates that pose
+// almost 1; with 0.1 m the direction to the pose pointed backwards, u_tr and u_tp were π, and a
+// teammate 1.6 m away at 68° rated the pose higher (0.73 against 0.64): in 10 matches, in 863
+// of 1652 cycles a player holding the ball was not the one the utilities made active.
+//   holder (−0.33, 0, 0) → (−0.6, 0, 0): U = 0.5·(1 − 0.27/6) + 0.15 + 0.15 + 0.2 = 0.977500
+//   teammate (−1.2, 1.5, 0): d = (0.6, −1.5), u_d = 1.615549, u_tr = u_tp = 1.190290,
+//   U = 0.5·0.730742 + 0.15·0.621122 + 0.15 + 0.2·0.621122 = 0.732763
+TEST(Eq16, APlayerHoldingTheBallRatesItsActivePoseAboveAFartherTeammate) {
+  const UtilityConfig c;  // at_target 0.3 m
+  const Pose2D pose{-0.6, 0.0, 0.0};
+  const auto holder = csf::strategy::utility_terms({-0.33, 0.0, 0.0}, pose, {}, c.at_target);
+  const auto teammate = csf::strategy::utility_terms({-1.2, 1.5, 0.0}, pose, {}, c.at_target);
+  EXPECT_NEAR(csf::strategy::pose_utility(holder, c), 0.977500, 1e-6);
+  EXPECT_NEAR(csf::strategy::pose_utility(teammate, c), 0.732763, 1e-6);
+  const auto before = csf::strategy::utility_terms({-0.33, 0.0, 0.0}, pose, {}, 0.1);
+  EXPECT_LT(csf::strategy::pose_utility(before, c), csf::strategy::pose_utility(teammate, c));
+}
+
 TEST(Eq16, AnglesAreWrappedSoTurningIsAtMostHalfACircle) {
   // Heading 3.0 rad and a target orientation of −3.0 rad lie across the ±π seam: 0.28 apart.
   const auto t = csf::strategy::utility_terms({0, 0, 3.0}, {-2, -0.3, -3.0}, {}, 0.1);

@@ -33,7 +33,7 @@ struct UtilityConfig {
   double importance_active = 1.0, importance_strategic = 0.9, importance_support = 0.8;
   // Closer to the target than this (m), the direction to it is meaningless (it turns wildly
   // as the robot settles); u_tr is then 0 and u_tp uses the robot's heading instead.
-  double at_target = 0.1;
+  double at_target = 0.3;
   /// Throws csf::Error(parameter_range) naming the member ("w_d ...", "importance_active ...").
   void validate() const;
   double importance(model::Role role) const;  // 0 for none and goalkeeper
