@@ -316,6 +316,20 @@ TEST(MatchOptions, BadOptionsAreRefusedNamingThem) {
   o = short_match(10.0);
   o.networks = "/nonexistent";
   EXPECT_THROW(Match{o}, csf::Error);
+  o = short_match(10.0);
+  o.rusher_perception = "telepathy";
+  try {
+    Match m(o);
+    FAIL() << "built";
+  } catch (const csf::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("telepathy"), std::string::npos) << e.what();
+  }
+  o = short_match(10.0);
+  o.rusher_camera_fov_deg = 0.0;
+  EXPECT_THROW(Match{o}, csf::Error);
+  o = short_match(10.0);
+  o.fields = "/nonexistent";  // RoleUtilities cannot read its field files
+  EXPECT_THROW(Match{o}, csf::Error);
 }
 
 TEST(MatchOptions, TheKeepersHeadingTacticsAreOffAgainstTheRushersUnlessSet) {
@@ -334,9 +348,15 @@ TEST(MatchOptions, TheKeepersHeadingTacticsAreOffAgainstTheRushersUnlessSet) {
 TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   const fs::path file = temp_file("csf_match.toml");
   std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"
-                         "plan_iterations = 400\nopponent_heading_tactics = false\n";
+                         "plan_iterations = 400\nopponent_heading_tactics = false\n"
+                         "rusher_perception = \"omniscient\"\nfields = \"my_fields\"\n"
+                         "rusher_camera_fov_deg = 360\nrusher_camera_range = 4\n";
   MatchOptions o;
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
+  EXPECT_EQ(o.rusher_perception, "omniscient");
+  EXPECT_DOUBLE_EQ(o.rusher_camera_fov_deg, 360.0);
+  EXPECT_DOUBLE_EQ(o.rusher_camera_range, 4.0);
+  EXPECT_EQ(o.fields, file.parent_path() / "my_fields");  // relative to the file
   EXPECT_EQ(o.plan_iterations, 400);
   EXPECT_EQ(o.opponent_heading_tactics, std::optional<bool>(false));
   EXPECT_EQ(o.seed, 9u);

@@ -62,6 +62,17 @@ void MatchOptions::validate() const {
   if (!(rusher_speed > 0.0 && rusher_speed <= 3.0)) {
     fail(fmt::format("rusher speed must be in (0, 3] m/s, not {}", rusher_speed));
   }
+  if (rusher_perception != "camera" && rusher_perception != "omniscient") {
+    fail(fmt::format("unknown rusher perception '{}'; known: camera, omniscient",
+                     rusher_perception));
+  }
+  if (!(rusher_camera_fov_deg > 0.0 && rusher_camera_fov_deg <= 360.0)) {
+    fail(fmt::format("rusher camera field of view must be in (0, 360] degrees, not {}",
+                     rusher_camera_fov_deg));
+  }
+  if (!(rusher_camera_range > 0.0 && rusher_camera_range <= 20.0)) {
+    fail(fmt::format("rusher camera range must be in (0, 20] m, not {}", rusher_camera_range));
+  }
   if (plan_iterations < 0 || plan_iterations > 100000) {
     fail(fmt::format("plan iterations must be in [0, 100000], not {}", plan_iterations));
   }
@@ -88,6 +99,7 @@ struct Match::Impl {
   ComponentRegistry registry;
   std::optional<sim::World> world;
   std::optional<sim::SensorSuite> sensors;
+  std::optional<sim::SensorSuite> rusher_cameras;  // the rushers' own camera model
   FreiburgTeam own;
   std::optional<FreiburgTeam> second;  // opponent "freiburg"
   std::optional<sim::Referee> referee;
@@ -140,9 +152,6 @@ void Match::Impl::build() {
       r.pose = {1.0 + 0.8 * i, 1.8, std::numbers::pi};
       config.robots.push_back(r);
     }
-    RusherConfig rc;
-    rc.speed = options.rusher_speed;
-    rusher_team.emplace(opponents, rc);
   } else if (options.opponent == "freiburg") {
     FreiburgTeam& b = second.emplace();
     b.side = sim::Team::opponent;
@@ -168,6 +177,17 @@ void Match::Impl::build() {
     sensing.mounts.back() = sim::kGoalkeeperMount;
   }
   sensors.emplace(*world, sensing, options.seed);
+  if (options.opponent == "rushers") {
+    RusherConfig rc;
+    rc.speed = options.rusher_speed;
+    rc.perception = options.rusher_perception == "omniscient" ? RusherPerception::omniscient
+                                                              : RusherPerception::camera;
+    sim::SensorConfig cameras;
+    cameras.ball.fov = options.rusher_camera_fov_deg * std::numbers::pi / 180.0;
+    cameras.ball.max_range = options.rusher_camera_range;
+    rusher_cameras.emplace(*world, cameras, options.seed ^ 0x5275736865727321ULL);  // "Rushers!"
+    rusher_team.emplace(opponents, rc, &*rusher_cameras);
+  }
 
   const auto field_network = compile(options.networks / "field_player.ebn");
   const auto keeper_network = compile(options.networks / "goalkeeper.ebn");
@@ -225,6 +245,8 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
   PlayerSetup setup;
   setup.name = world->robot_config(robot).name;
   const ParameterValue field = options.field;
+  std::vector<RawParameter> role_utilities{param("player", number), param("watch", options.watch)};
+  if (!options.fields.empty()) role_utilities.push_back(param("fields", options.fields.string()));
   setup.components = {
       {"SimLaser", {}},
       {"SimBallSensor", {}},
@@ -246,7 +268,7 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
         param("ball_memory_s", keeper ? 0.0 : 8.0)}},
       {"ObservationReporter", {}},
       {"CompetenceFallback", {param("player", number)}},
-      {"RoleUtilities", {param("player", number), param("watch", options.watch)}},
+      {"RoleUtilities", role_utilities},
       {"RoleNegotiation", {}},
       {"PathSharing", {}},
       {"SoccerInputs",

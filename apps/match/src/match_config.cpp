@@ -14,9 +14,11 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
   const auto read = read_toml_document<MatchOptions>(
       text, file.string(), problems, [&](TomlReader& r, const toml::table& root, MatchOptions& o) {
         o = start;
-        r.allow(root, "",
-                {"seed", "seconds", "halves", "opponent", "field", "localization", "networks",
-                 "rusher_speed", "bump_defense", "opponent_heading_tactics", "plan_iterations"});
+        r.allow(
+            root, "",
+            {"seed", "seconds", "halves", "opponent", "field", "localization", "networks", "fields",
+             "rusher_speed", "rusher_perception", "rusher_camera_fov_deg", "rusher_camera_range",
+             "bump_defense", "opponent_heading_tactics", "plan_iterations"});
         if (auto v = r.integer(root, "seed", "", 0, 1'000'000'000'000)) {
           o.seed = static_cast<std::uint64_t>(*v);
         }
@@ -31,7 +33,18 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
           o.localization = localizations[*v];
         }
         if (auto v = r.string(root, "networks", "")) o.networks = base / *v;
+        if (auto v = r.string(root, "fields", "")) o.fields = base / *v;
         if (auto v = r.number(root, "rusher_speed", "", 0.1, 3.0)) o.rusher_speed = *v;
+        const std::vector<std::string> perceptions{"camera", "omniscient"};
+        if (auto v = r.choice(root, "rusher_perception", "", perceptions)) {
+          o.rusher_perception = perceptions[*v];
+        }
+        if (auto v = r.number(root, "rusher_camera_fov_deg", "", 1.0, 360.0)) {
+          o.rusher_camera_fov_deg = *v;
+        }
+        if (auto v = r.number(root, "rusher_camera_range", "", 0.5, 20.0)) {
+          o.rusher_camera_range = *v;
+        }
         if (auto v = r.value<bool>(root, "bump_defense", "", "true or false")) o.bump_defense = *v;
         if (auto v = r.value<bool>(root, "opponent_heading_tactics", "", "true or false")) {
           o.opponent_heading_tactics = *v;

@@ -2,9 +2,13 @@
 #include <csf/match/rushers.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <utility>
+
+#include <csf/error.hpp>
 
 namespace csf::match {
 
@@ -14,15 +18,57 @@ constexpr double kReach = 0.3;  // m: a rusher's centre keeps this far inside th
 
 }  // namespace
 
-Rushers::Rushers(std::vector<int> robots, RusherConfig config)
-    : robots_(std::move(robots)), config_(config), clocks_(robots_.size()) {}
+Rushers::Rushers(std::vector<int> robots, RusherConfig config, sim::SensorSuite* cameras)
+    : robots_(std::move(robots)), config_(config), cameras_(cameras), clocks_(robots_.size()) {
+  if (config_.perception == RusherPerception::camera && cameras_ == nullptr) {
+    throw Error(ErrorCode::config_invalid, "rushers: camera perception needs the sensors");
+  }
+  if (!(config_.search_omega > 0.0 && config_.ball_memory_s >= 0.0)) {
+    throw Error(ErrorCode::config_invalid,
+                "rushers: search_omega must be positive and ball_memory_s not negative");
+  }
+}
+
+std::optional<Eigen::Vector2d> Rushers::perceive(const sim::World& world) {
+  if (config_.perception == RusherPerception::omniscient) {
+    const sim::BallState b = world.ball();
+    return Eigen::Vector2d(b.x, b.y);
+  }
+  // Every rusher that sees the ball tells the others at once; the sightings of one cycle are
+  // averaged by the inverse of their range variance (the heading is the accurate part).
+  const double now = world.time();
+  const TimePoint stamp(std::chrono::duration_cast<Duration>(std::chrono::duration<double>(now)));
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weights = 0.0;
+  for (const int r : robots_) {
+    const model::BallPercept seen = cameras_->ball(r, stamp);
+    if (!seen.seen) continue;
+    const model::Pose2D pose = world.robot(r).pose;
+    const model::Pose2D at = pose * model::Pose2D{seen.range * std::cos(seen.heading),
+                                                  seen.range * std::sin(seen.heading), 0.0};
+    const Eigen::Vector2d ball = at.position();
+    const double w = 1.0 / std::max(seen.range_variance, 1e-4);
+    sum += w * ball;
+    weights += w;
+  }
+  if (weights > 0.0) {
+    last_sighting_ = sum / weights;
+    last_sighting_s_ = now;
+  }
+  if (now - last_sighting_s_ > config_.ball_memory_s) return std::nullopt;
+  return last_sighting_;
+}
 
 std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
   const sim::Field& field = world.config().field;
-  const sim::BallState b = world.ball();
-  const Eigen::Vector2d ball(b.x, b.y);
+  known_ball_ = perceive(world);
+  const double now_s = world.time();
+  if (known_ball_) {
+    search_started_s_.reset();
+  } else if (!search_started_s_) {
+    search_started_s_ = now_s;
+  }
   const Eigen::Vector2d goal(-field.half_length(), 0.0);  // the one they attack
-  const Eigen::Vector2d to_goal = (goal - ball).normalized();
   const double now = world.time();
   std::vector<model::MotionCommand> out;
   for (std::size_t k = 0; k < robots_.size(); ++k) {
@@ -30,6 +76,17 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     const sim::RobotState s = world.robot(r);
     const sim::RobotConfig& rc = world.robot_config(r);
     const Eigen::Vector2d p = s.pose.position();
+    // Without a ball: turn on the spot; after a whole turn with nothing seen, drive to the
+    // centre spot, still turning (from there the cameras reach most of the field). Turning
+    // while driving is slower (the drive's acceleration limit bounds speed × turn rate), but
+    // looks everywhere on the way: driving there facing the centre, they found the ball later
+    // and conceded 200 goals instead of 125 in 20 matches.
+    const Eigen::Vector2d ball = known_ball_.value_or(p);
+    const bool turned_round =
+        search_started_s_ &&
+        now - *search_started_s_ > 2.0 * std::numbers::pi / config_.search_omega;
+    const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    const Eigen::Vector2d to_goal = (goal - ball).normalized();
     // The spot behind the ball, kept inside the field: a ball in a corner or at a wall has its
     // spot behind the wall, where no robot can stand; then the rusher goes straight at the ball
     // and knocks it out along the wall.
@@ -44,8 +101,10 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     const Eigen::Vector2d from_ball = p - ball;
     const double along = from_ball.dot(to_goal);  // < 0: behind the ball
     const double lateral = std::abs(from_ball.x() * to_goal.y() - from_ball.y() * to_goal.x());
-    Eigen::Vector2d target = spot;
-    if ((along < 0.0 && lateral < 0.2) || spot_unreachable) {
+    Eigen::Vector2d target = known_ball_ ? spot : (turned_round ? centre : p);
+    if (!known_ball_) {
+      // searching: no approach
+    } else if ((along < 0.0 && lateral < 0.2) || spot_unreachable) {
       target = spot_unreachable ? ball + 0.5 * (ball - p).normalized() : ball + 0.5 * to_goal;
     } else if (along > -0.1 && from_ball.norm() < 0.6) {
       // On the wrong side and close: step sideways around the ball first.
@@ -84,17 +143,24 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     }
     Eigen::Vector2d v = config_.gain * (target - p);
     if (v.norm() > config_.speed) v *= config_.speed / v.norm();
-    // Face the goal (the kicker is at the front).
-    const double want = std::atan2(to_goal.y(), to_goal.x());
+    // Face the goal (the kicker is at the front); with a camera, far from the ball face the
+    // ball, to keep it in view.
+    const bool face_ball = config_.perception == RusherPerception::camera &&
+                           (ball - p).norm() > config_.face_ball_beyond;
+    const Eigen::Vector2d look = face_ball ? Eigen::Vector2d(ball - p) : to_goal;
+    const double want = std::atan2(look.y(), look.x());
     const double heading_error = model::normalize_angle(want - s.pose.theta);
     model::MotionCommand c;
     const double cth = std::cos(s.pose.theta), sth = std::sin(s.pose.theta);
     c.v = cth * v.x() + sth * v.y();  // into the robot frame
     c.vy = -sth * v.x() + cth * v.y();
-    c.omega = std::clamp(config_.turn_gain * heading_error, -3.0, 3.0);
+    c.omega = known_ball_ ? std::clamp(config_.turn_gain * heading_error, -3.0, 3.0)
+                          : config_.search_omega;
     const double goal_bearing =
         model::normalize_angle(std::atan2(goal.y() - p.y(), goal.x() - p.x()) - s.pose.theta);
-    const Eigen::Vector2d local = s.pose.to_local(ball);
+    // The kick: a light barrier between the flippers tells a ball in the mouth (exact).
+    const sim::BallState b = world.ball();
+    const Eigen::Vector2d local = s.pose.to_local(Eigen::Vector2d(b.x, b.y));
     const bool in_mouth = local.x() > 0.2 && local.x() < 0.42 && std::abs(local.y()) < 0.15;
     if (in_mouth && std::abs(goal_bearing) < config_.kick_angle) c.kick = model::Kick::strong;
     out.push_back(c);

@@ -30,6 +30,8 @@ struct MatchOptions {
   std::string field = "2001";                     // 2001 (walls) | 2002 (poles)
   std::string localization = "LineLocalization";  // or MonteCarloLocalization
   std::filesystem::path networks;  // directory with field_player.ebn and goalkeeper.ebn
+  // Directory with the role fields active/strategic/support.toml (empty: the shipped ones).
+  std::filesystem::path fields;
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
   bool watch = false;                              // reload changed networks, fields per cycle
   bool bump_defense = true;  // BumpShootDefense switched on (against fast opponents)
@@ -39,6 +41,12 @@ struct MatchOptions {
   std::optional<bool> opponent_heading_tactics;
   bool heading_tactics() const { return opponent_heading_tactics.value_or(opponent != "rushers"); }
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
+  // What the rushers know of the ball: camera (their own cameras, shared) | omniscient.
+  std::string rusher_perception = "camera";
+  // The rushers' cameras (camera perception): field of view (360: omnidirectional vision) and
+  // range. Otherwise the simulator's ball sensor, noise and misses included.
+  double rusher_camera_fov_deg = 90.0;
+  double rusher_camera_range = 5.0;  // m
   // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
   // same seed then plays the same match on any machine and load (0: the time budget).
   int plan_iterations = 0;
