@@ -345,6 +345,16 @@ TEST(MatchOptions, TheKeepersHeadingTacticsAreOffAgainstTheRushersUnlessSet) {
   EXPECT_FALSE(o.heading_tactics());
 }
 
+TEST(MatchOptions, BumpShootDefenseIsOffAgainstTheRushersUnlessSet) {
+  MatchOptions o;
+  EXPECT_FALSE(o.bump_defense_on());  // it costs more goals than it saves against them
+  o.opponent = "freiburg";
+  EXPECT_TRUE(o.bump_defense_on());
+  o.opponent = "rushers";
+  o.bump_defense = true;
+  EXPECT_TRUE(o.bump_defense_on());
+}
+
 TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   const fs::path file = temp_file("csf_match.toml");
   std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"

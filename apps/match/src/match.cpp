@@ -272,7 +272,7 @@ PlayerSetup Match::Impl::field_setup(int robot, int shirt, const model::Pose2D& 
       {"RoleNegotiation", {}},
       {"PathSharing", {}},
       {"SoccerInputs",
-       {param("field", field), param("bump_defense", options.bump_defense),
+       {param("field", field), param("bump_defense", options.bump_defense_on()),
         param("opponent_heading_tactics", options.heading_tactics())}},
       {"ActionSelection", {param("network", file.string()), param("watch", options.watch)}},
   };

@@ -34,7 +34,12 @@ struct MatchOptions {
   std::filesystem::path fields;
   std::vector<std::filesystem::path> plugin_dirs;  // searched before the default plugin path
   bool watch = false;                              // reload changed networks, fields per cycle
-  bool bump_defense = true;  // BumpShootDefense switched on (against fast opponents)
+  // BumpShootDefense switched on ("according to the strength of the opponent", paper V-B).
+  // Unset: off against the rushers, which it helps (40 matches against the camera rushers,
+  // seeds 1–40: 300:407 off, 276:451 on; 20 against the omniscient ones: 42:204 off, 38:206
+  // on), on otherwise.
+  std::optional<bool> bump_defense;
+  bool bump_defense_on() const { return bump_defense.value_or(opponent != "rushers"); }
   // The goalkeeper's tactics (e) and (f), which assume the attacker kicks straight ahead
   // ("switched on or off at game start", paper V-A). Unset: off against the rushers, which
   // push the ball more than they kick it (40 matches: 115:409 off, 76:482 on), on otherwise.

@@ -10,7 +10,7 @@
 //   localization = "LineLocalization"
 //   networks = "networks"  # relative to the file
 //   rusher_speed = 1.5
-//   bump_defense = true
+//   bump_defense = true   # default: off against the rushers, on otherwise
 //   opponent_heading_tactics = true   # default: off against the rushers, on otherwise
 //   plan_iterations = 0    # > 0: iteration-bounded path queries, repeatable matches
 #include <filesystem>
