@@ -42,7 +42,8 @@ struct MatchOptions {
   bool bump_defense_on() const { return bump_defense.value_or(opponent != "rushers"); }
   // The goalkeeper's tactics (e) and (f), which assume the attacker kicks straight ahead
   // ("switched on or off at game start", paper V-A). Unset: off against the rushers, which
-  // push the ball more than they kick it (40 matches: 115:409 off, 76:482 on), on otherwise.
+  // push the ball more than they kick it (40 matches against the omniscient rushers: 115:409
+  // off, 76:482 on; 20 against the camera rushers: 151:220 off, 162:264 on), on otherwise.
   std::optional<bool> opponent_heading_tactics;
   bool heading_tactics() const { return opponent_heading_tactics.value_or(opponent != "rushers"); }
   double rusher_speed = 1.5;  // m/s, the rushers' top speed (CS Freiburg: 1 m/s)
