@@ -80,6 +80,14 @@ TEST(MatchLog, HasAHeaderOneLinePerCycleAndASummary) {
   const auto log = csf::match::read_match_log(played_log());
   EXPECT_EQ(log.header.at("format"), "csf-match-log");
   EXPECT_EQ(log.header.at("seed"), 5);
+  // The options that decide the play: the defaults against the rushers.
+  EXPECT_EQ(log.header.at("bump_defense"), false);
+  EXPECT_EQ(log.header.at("opponent_heading_tactics"), false);
+  EXPECT_EQ(log.header.at("plan_iterations"), 0);
+  EXPECT_EQ(log.header.at("rushers").at("perception"), "camera");
+  EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_fov_deg").get<double>(), 90.0);
+  EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_range").get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(log.header.at("rushers").at("speed").get<double>(), 1.5);
   EXPECT_EQ(log.cycles.size(), 200u);
   ASSERT_TRUE(log.summary.has_value());
   EXPECT_FALSE(log.truncated);

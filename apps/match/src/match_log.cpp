@@ -53,20 +53,29 @@ MatchLog::MatchLog(const std::filesystem::path& file, const Match& match)
     : file_(file), out_(file, std::ios::trunc) {
   if (!out_) throw Error(ErrorCode::io, "cannot write the match log " + file.string());
   const MatchOptions& o = match.options();
-  line(json{
-      {"format", kLogFormat},
-      {"version", kLogVersion},
-      {"csf", CSF_VERSION},
-      {"seed", o.seed},
-      {"field", o.field},
-      {"opponent", o.opponent},
-      {"half_seconds", o.half_seconds},
-      {"halves", o.halves},
-      {"localization", o.localization},
-      {"period_s", 0.1},
-      {"players", json::array({1, 2, 3, 4})},
-      {"goalkeeper",
-       1}}.dump());
+  json header{{"format", kLogFormat},
+              {"version", kLogVersion},
+              {"csf", CSF_VERSION},
+              {"seed", o.seed},
+              {"field", o.field},
+              {"opponent", o.opponent},
+              {"half_seconds", o.half_seconds},
+              {"halves", o.halves},
+              {"localization", o.localization},
+              {"period_s", 0.1},
+              {"players", json::array({1, 2, 3, 4})},
+              {"goalkeeper", 1},
+              // What decides the play besides the seed: a log says what it was played with.
+              {"bump_defense", o.bump_defense_on()},
+              {"opponent_heading_tactics", o.heading_tactics()},
+              {"plan_iterations", o.plan_iterations}};
+  if (o.opponent == "rushers") {
+    header["rushers"] = {{"speed", o.rusher_speed},
+                         {"perception", o.rusher_perception},
+                         {"camera_fov_deg", o.rusher_camera_fov_deg},
+                         {"camera_range", o.rusher_camera_range}};
+  }
+  line(header.dump());
 }
 
 void MatchLog::cycle(const Match& match, double wall_s) {
