@@ -61,15 +61,14 @@ std::optional<Eigen::Vector2d> Rushers::perceive(const sim::World& world) {
 
 std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
   const sim::Field& field = world.config().field;
+  const double now = world.time();
   known_ball_ = perceive(world);
-  const double now_s = world.time();
   if (known_ball_) {
     search_started_s_.reset();
   } else if (!search_started_s_) {
-    search_started_s_ = now_s;
+    search_started_s_ = now;
   }
   const Eigen::Vector2d goal(-field.half_length(), 0.0);  // the one they attack
-  const double now = world.time();
   std::vector<model::MotionCommand> out;
   for (std::size_t k = 0; k < robots_.size(); ++k) {
     const int r = robots_[k];
@@ -101,9 +100,9 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     const Eigen::Vector2d from_ball = p - ball;
     const double along = from_ball.dot(to_goal);  // < 0: behind the ball
     const double lateral = std::abs(from_ball.x() * to_goal.y() - from_ball.y() * to_goal.x());
-    Eigen::Vector2d target = known_ball_ ? spot : (turned_round ? centre : p);
+    Eigen::Vector2d target = spot;
     if (!known_ball_) {
-      // searching: no approach
+      target = turned_round ? centre : p;  // searching
     } else if ((along < 0.0 && lateral < 0.2) || spot_unreachable) {
       target = spot_unreachable ? ball + 0.5 * (ball - p).normalized() : ball + 0.5 * to_goal;
     } else if (along > -0.1 && from_ball.norm() < 0.6) {
