@@ -157,6 +157,16 @@ TEST(Report, CountsTheTenSecondViolationsOfEachTeam) {
   fs::remove(file);
 }
 
+TEST(Report, NamesTheOpponentFromTheHeaderAndCopesWithOldOrOddHeaders) {
+  auto log = csf::match::read_match_log(played_log());
+  log.header["rushers"]["perception"] = "omniscient";
+  EXPECT_EQ(csf::match::compute_report(log).against, "rushers (omniscient; 1.5 m/s)");
+  log.header.erase("rushers");  // a log from before the key existed
+  EXPECT_EQ(csf::match::compute_report(log).against, "rushers");
+  log.header["opponent"] = 7;  // the wrong type: not worth refusing the log for
+  EXPECT_EQ(csf::match::compute_report(log).against, "opponent");
+}
+
 TEST(MatchLog, AFileThatIsNotAMatchLogIsRefusedWithItsLine) {
   const fs::path bad = temp_file("csf_bad.log");
   std::ofstream(bad) << "{\"format\": \"something-else\"}\n";
@@ -199,6 +209,11 @@ TEST(Report, ComputesTheTablesFromTheLog) {
   EXPECT_TRUE(json.at("localization").contains("mean_error_deg"));
   EXPECT_FALSE(report.opponent.has_value());
   EXPECT_FALSE(json.contains("opponent"));  // no second CS Freiburg team in a rushers' log
+  // The header says who the opponent was, and the report repeats it.
+  EXPECT_EQ(report.against, "rushers (camera 90°, 5 m; 1.5 m/s)");
+  EXPECT_EQ(json.at("against"), report.against);
+  EXPECT_NE(csf::match::to_text(report).find("(CS Freiburg : rushers (camera 90°, 5 m; 1.5 m/s))"),
+            std::string::npos);
 }
 
 // CS Freiburg against a second CS Freiburg team (robots 4–7, the mirrored field frame): both

@@ -314,10 +314,15 @@ TEST_F(ReportOpponent, TheOwnFiguresAndKeysStayAsWithoutTheSecondTeam) {
   const auto without = csf::match::compute_report(log());
   EXPECT_FALSE(without.opponent.has_value());
   auto with_json = csf::match::to_json(with);
-  const auto without_json = csf::match::to_json(without);
+  auto without_json = csf::match::to_json(without);
   EXPECT_FALSE(without_json.contains("opponent"));
   EXPECT_EQ(csf::match::to_text(without).find("second CS Freiburg team"), std::string::npos);
+  // Only the opponent's name (from the header) and its figures differ.
+  EXPECT_EQ(with_json.at("against"), "freiburg");
+  EXPECT_EQ(without_json.at("against"), "rushers");
   with_json.erase("opponent");
+  with_json.erase("against");
+  without_json.erase("against");
   EXPECT_EQ(with_json, without_json);
   // The pictures show the own team only, with or without the second team's records.
   const auto files = csf::match::write_plots(log(30, 1000, true), dir_ / "plots");

@@ -184,11 +184,33 @@ std::string localization_text(double error_m, double error_deg) {
                      error_m, error_deg);
 }
 
+// The opponent as the header describes it (docs/match.md); older logs name it only. A key of
+// the wrong type counts as missing: the description is for people, not worth refusing a log.
+std::string opponent_description(const json& header) {
+  const auto text = [](const json& j, const char* key, const std::string& fallback) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+  };
+  const auto number = [](const json& j, const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
+  };
+  const std::string name = text(header, "opponent", "opponent");
+  const auto rushers = header.find("rushers");
+  if (name != "rushers" || rushers == header.end() || !rushers->is_object()) return name;
+  const std::string perception = text(*rushers, "perception", "?");
+  const double speed = number(*rushers, "speed");
+  if (perception != "camera") return fmt::format("rushers ({}; {:g} m/s)", perception, speed);
+  return fmt::format("rushers (camera {:g}°, {:g} m; {:g} m/s)", number(*rushers, "camera_fov_deg"),
+                     number(*rushers, "camera_range"), speed);
+}
+
 }  // namespace
 
 Report compute_report(const MatchLogData& log) {
   Report r;
   r.truncated = log.truncated;
+  r.against = opponent_description(log.header);
   const double period = log.header.value("period_s", 0.1);
   // Both CS Freiburg teams give their goalkeeper shirt 1 (docs/match.md).
   const int goalkeeper = log.header.value("goalkeeper", 1);
@@ -234,6 +256,7 @@ json to_json(const Report& r) {
           : 0.0;
   json out{
       {"score", {{"own", r.own}, {"opp", r.opp}}},
+      {"against", r.against},
       {"roles", roles_json(r.roles)},
       {"skills", r.skills},
       {"ball_filter",
@@ -258,8 +281,8 @@ json to_json(const Report& r) {
 }
 
 std::string to_text(const Report& r) {
-  std::string out = fmt::format("score {}:{} (CS Freiburg : opponent) after {:.1f} s", r.own, r.opp,
-                                r.duration_s);
+  std::string out = fmt::format("score {}:{} (CS Freiburg : {}) after {:.1f} s", r.own, r.opp,
+                                r.against, r.duration_s);
   if (r.truncated) out += " (the log ends early: the last line was cut off)";
   out += fmt::format("\nsimulated {:.1f} s in {:.1f} s wall time: {:.1f}× real time\n",
                      r.duration_s, r.wall_s, r.realtime_factor);

@@ -45,6 +45,9 @@ struct TeamFigures {
 
 struct Report {
   int own = 0, opp = 0;
+  // Who the opponent was, from the log header: "rushers (camera 90°, 5 m; 1.5 m/s)",
+  // "rushers (omniscient; 1.5 m/s)", "freiburg", "none"; "opponent" if the header does not say.
+  std::string against = "opponent";
   std::map<std::string, RoleFigures> roles;  // active, strategic, support
   // Per role (field roles and goalkeeper): module → percent of the cycles in that role.
   std::map<std::string, std::map<std::string, double>> skills;
