@@ -38,10 +38,6 @@ struct TeamHost::Hosted {
 
 namespace {
 
-Duration from_seconds(double s) {
-  return std::chrono::round<Duration>(std::chrono::duration<double>(s));
-}
-
 std::string describe(Address a) {
   return fmt::format("team {} player {}", a.team, a.player);
 }

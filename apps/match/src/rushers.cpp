@@ -2,7 +2,6 @@
 #include <csf/match/rushers.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -37,7 +36,7 @@ std::optional<Eigen::Vector2d> Rushers::perceive(const sim::World& world) {
   // Every rusher that sees the ball tells the others at once; the sightings of one cycle are
   // averaged by the inverse of their range variance (the heading is the accurate part).
   const double now = world.time();
-  const TimePoint stamp(std::chrono::duration_cast<Duration>(std::chrono::duration<double>(now)));
+  const TimePoint stamp(from_seconds(now));
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double weights = 0.0;
   for (const int r : robots_) {
@@ -69,22 +68,21 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     search_started_s_ = now;
   }
   const Eigen::Vector2d goal(-field.half_length(), 0.0);  // the one they attack
+  // Without a ball: turn on the spot; after a whole turn with nothing seen, drive to the
+  // centre spot, still turning (from there the cameras reach most of the field). Turning
+  // while driving is slower (the drive's acceleration limit bounds speed × turn rate), but
+  // looks everywhere on the way: driving there facing the centre, they found the ball later
+  // and conceded 200 goals instead of 125 in 20 matches.
+  const bool turned_round =
+      search_started_s_ && now - *search_started_s_ > 2.0 * std::numbers::pi / config_.search_omega;
+  const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   std::vector<model::MotionCommand> out;
   for (std::size_t k = 0; k < robots_.size(); ++k) {
     const int r = robots_[k];
     const sim::RobotState s = world.robot(r);
     const sim::RobotConfig& rc = world.robot_config(r);
     const Eigen::Vector2d p = s.pose.position();
-    // Without a ball: turn on the spot; after a whole turn with nothing seen, drive to the
-    // centre spot, still turning (from there the cameras reach most of the field). Turning
-    // while driving is slower (the drive's acceleration limit bounds speed × turn rate), but
-    // looks everywhere on the way: driving there facing the centre, they found the ball later
-    // and conceded 200 goals instead of 125 in 20 matches.
-    const Eigen::Vector2d ball = known_ball_.value_or(p);
-    const bool turned_round =
-        search_started_s_ &&
-        now - *search_started_s_ > 2.0 * std::numbers::pi / config_.search_omega;
-    const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    const Eigen::Vector2d ball = known_ball_.value_or(p);  // searching: unused but defined
     const Eigen::Vector2d to_goal = (goal - ball).normalized();
     // The spot behind the ball, kept inside the field: a ball in a corner or at a wall has its
     // spot behind the wall, where no robot can stand; then the rusher goes straight at the ball

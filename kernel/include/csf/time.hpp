@@ -26,5 +26,10 @@ constexpr double seconds(Duration d) {
 constexpr double seconds(TimePoint t) {
   return seconds(t.time_since_epoch());
 }
+/// Seconds as a kernel duration, rounded to the nanosecond (simulated clocks count in double
+/// seconds).
+inline Duration from_seconds(double s) {
+  return std::chrono::round<Duration>(std::chrono::duration<double>(s));
+}
 
 }  // namespace csf
