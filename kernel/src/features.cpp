@@ -100,6 +100,8 @@ const FeatureRegistry& FeatureRegistry::builtin() {
     r.add({"opponent.ball_line_to_own_goal", Q::angle,
            "angle between the line from the opponent nearest the ball to the ball and its bearing "
            "to the own goal centre"});
+    // The referee (csf.model.GameState).
+    r.add({"game.since_kick_off", Q::time, "time since the whistle of the last kick-off"});
     return r;
   }();
   return registry;
@@ -120,6 +122,10 @@ const FeatureRegistry& FeatureRegistry::builtin_propositions() {
     r.add({"bump_defense_enabled", Q::truth, "BumpShootDefense is switched on for this game"});
     r.add({"opponent_heading_tactics", Q::truth,
            "the goalkeeper's tactics (e) and (f) are switched on for this game"});
+    r.add({"own_kick_off", Q::truth,
+           "the own team's kick-off is on: whistled, and the ball not yet out of the centre"});
+    r.add({"opponent_kick_off", Q::truth,
+           "the opponent's kick-off is on: whistled, and the ball not yet out of the centre"});
     return r;
   }();
   return registry;

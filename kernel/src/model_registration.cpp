@@ -26,6 +26,7 @@ const bool registered = [] {
   (void)csf::representation_id<RoleOutbox>();
   (void)csf::representation_id<SkillOutbox>();
   (void)csf::representation_id<TeamPaths>();
+  (void)csf::representation_id<GameState>();
   return true;
 }();
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include <csf/error.hpp>
+#include <csf/time.hpp>
 
 #include "referee_placement.hpp"
 
@@ -123,6 +124,24 @@ std::vector<RefereeEvent> Referee::take_new_events() {
                                 events_.end());
   taken_ = events_.size();
   return out;
+}
+
+model::GameState Referee::game_state(Team team) const {
+  model::GameState state;
+  if (state_ == State::not_started) {
+    state.phase = model::GameState::Phase::stopped;
+    return state;
+  }
+  state.phase = state_ == State::playing ? model::GameState::Phase::playing
+                                         : model::GameState::Phase::stopped;
+  const auto last = std::find_if(events_.rbegin(), events_.rend(), [](const RefereeEvent& e) {
+    return e.kind == EventKind::kick_off;
+  });
+  if (last != events_.rend()) {
+    state.kick_off = TimePoint(from_seconds(last->t_s));
+    state.own_kick_off = last->team == team;
+  }
+  return state;
 }
 
 double Referee::time_in_penalty_area(int robot) const {

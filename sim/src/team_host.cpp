@@ -189,6 +189,7 @@ Player& TeamHost::add(int robot, Address address, PlayerSetup setup) {
   }
   const Declared d = declared(*registry_, setup);
   add_input_if_needed(setup, d, representation_id<model::TeamInbox>());
+  add_input_if_needed(setup, d, representation_id<model::GameState>());
   if (robot >= 0) add_input_if_needed(setup, d, representation_id<SimulatedRobot>());
   if (robot >= 0) add_input_if_needed(setup, d, representation_id<model::AppliedCommand>());
 
@@ -260,6 +261,8 @@ HostCycle TeamHost::run_cycle() {
     if (h.robot >= 0 && board.has(representation_id<model::AppliedCommand>())) {
       board.put(model::AppliedCommand{h.applied});
     }
+    // What the referee has decided, if a component reads it.
+    if (board.has(representation_id<model::GameState>())) board.put(game_state_);
   }
   // 3. Every player's cycle.
   for (std::size_t i = 0; i < players_.size(); ++i) {

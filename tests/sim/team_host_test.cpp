@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <csf/error.hpp>
+#include <csf/model/game_state.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/model/sensors.hpp>
 #include <csf/model/team_message.hpp>
@@ -38,12 +39,16 @@ struct ScanLog {
   std::vector<std::size_t> sizes;
   std::vector<csf::TimePoint> stamps;
 };
+struct GameLog {
+  std::vector<csf::model::GameState> per_cycle;
+};
 
 }  // namespace host_test
 
 CSF_REPRESENTATION(host_test::DriveLog, "test.host.DriveLog");
 CSF_REPRESENTATION(host_test::InboxLog, "test.host.InboxLog");
 CSF_REPRESENTATION(host_test::ScanLog, "test.host.ScanLog");
+CSF_REPRESENTATION(host_test::GameLog, "test.host.GameLog");
 
 namespace host_test {
 namespace {
@@ -175,6 +180,19 @@ class InboxCounter final : public csf::Component {
   }
 };
 
+// Records the game state it reads each cycle.
+class GameWatcher final : public csf::Component {
+ public:
+  static ComponentSpec describe() {
+    return ComponentSpec("GameWatcher", ComponentKind::other)
+        .requires_<csf::model::GameState>()
+        .provides<GameLog>();
+  }
+  void tick(Context& ctx) override {
+    ctx.write<GameLog>().per_cycle.push_back(ctx.read<csf::model::GameState>());
+  }
+};
+
 // Always throws.
 class Thrower final : public csf::Component {
  public:
@@ -266,6 +284,7 @@ class TeamHostTest : public ::testing::Test {
     registry.add_builtin<FailingDrive>();
     registry.add_builtin<NanDrive>();
     registry.add_builtin<ScanCounter>();
+    registry.add_builtin<GameWatcher>();
   }
 
   csf::ComponentRegistry registry;
@@ -407,6 +426,35 @@ TEST_F(TeamHostTest, TheOffFieldPlayerReceivesTheRobotPlayersMessages) {
   EXPECT_EQ(log.headers[0].sent, csf::TimePoint(0ms));
   // The off-field player has no robot: the robots it does not drive keep still.
   EXPECT_EQ(world.robot(1).pose.x, 1.0);
+}
+
+TEST_F(TeamHostTest, EveryPlayerReadsTheGameStateSetBeforeTheCycleAndUnknownUntilThen) {
+  auto& robot = host.add_robot_player(0, {0, 1}, setup("one", {component("GameWatcher")}));
+  auto& offfield = host.add_offfield_player({0, csf::model::kGlobalIntegrator},
+                                            setup("integration", {component("GameWatcher")}));
+  // The host lists the game state as an input: nobody provides it.
+  EXPECT_TRUE(robot.blackboard().has(csf::representation_id<csf::model::GameState>()));
+  ASSERT_TRUE(host.step().ok());
+  const csf::model::GameState whistle{.phase = csf::model::GameState::Phase::playing,
+                                      .kick_off = csf::TimePoint(100ms),
+                                      .own_kick_off = true};
+  host.set_game_state(whistle);
+  ASSERT_TRUE(host.step().ok());
+  ASSERT_TRUE(host.step().ok());
+  host.set_game_state(
+      {.phase = csf::model::GameState::Phase::stopped, .kick_off = csf::TimePoint(100ms)});
+  ASSERT_TRUE(host.step().ok());
+  for (const csf::Player* p : {&robot, &offfield}) {
+    const auto& seen = p->blackboard().get<GameLog>().per_cycle;
+    ASSERT_EQ(seen.size(), 4u);
+    EXPECT_EQ(seen[0], csf::model::GameState{});
+    EXPECT_EQ(seen[0].phase, csf::model::GameState::Phase::unknown);
+    EXPECT_EQ(seen[1], whistle);
+    EXPECT_EQ(seen[2], whistle);
+    EXPECT_EQ(seen[3].phase, csf::model::GameState::Phase::stopped);
+    EXPECT_FALSE(seen[3].own_kick_off);
+  }
+  EXPECT_EQ(host.game_state().phase, csf::model::GameState::Phase::stopped);
 }
 
 TEST_F(TeamHostTest, AThrowingComponentIsReportedEveryCycleAndTheOtherPlayersRun) {

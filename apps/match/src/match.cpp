@@ -311,6 +311,10 @@ bool Match::step() {
   m.ball_at_sensing = {b.x, b.y};
   m.opponents_at_sensing.clear();
   for (int r : m.opponents) m.opponents_at_sensing.push_back(sensed[static_cast<std::size_t>(r)]);
+  // What the referee box tells each team (csf/model/game_state.hpp): a kick-off is known to
+  // the players in the cycle of the whistle.
+  m.own.host->set_game_state(m.referee->game_state(m.own.side));
+  if (m.second) m.second->host->set_game_state(m.referee->game_state(m.second->side));
   // Both teams sense the same world and command their robots; then one physics step.
   m.own.last = m.own.host->run_cycle();
   if (m.second) m.second->last = m.second->host->run_cycle();

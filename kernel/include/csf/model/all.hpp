@@ -1,6 +1,7 @@
 #pragma once
 // Every representation the kernel defines.
 #include "csf/model/behavior.hpp"
+#include "csf/model/game_state.hpp"
 #include "csf/model/geometry.hpp"
 #include "csf/model/localization.hpp"
 #include "csf/model/motion.hpp"

@@ -93,6 +93,8 @@ void SoccerInputsConfig::validate() const {
   positive(stall_min_speed, "stall_min_speed");
   positive(stall_min_omega, "stall_min_omega");
   positive(pass_request_timeout, "pass_request_timeout");
+  positive(kick_off_radius, "kick_off_radius");
+  positive(kick_off_time, "kick_off_time");
   if (!(have_ball_tolerance >= 0.0)) {
     throw Error(ErrorCode::parameter_range, "have_ball_tolerance must not be negative");
   }
@@ -120,6 +122,7 @@ void SoccerInputs::update(const model::WorldModel& world, const model::RoleState
   goal_inputs(world, out);
   obstacle_inputs(world, out);
   timers(world, odometry, applied, now, out);
+  game_inputs(world, now, out);
 
   const model::Pose2D self = world.self.pose();
   out.set("role_active", truth(role.role == model::Role::active));
@@ -281,6 +284,25 @@ void SoccerInputs::timers(const model::WorldModel& world, const model::Odometry*
                        overlaps(self, config_.body, config_.field.penalty_area(sim::End::opponent));
   penalty_area_time_ = in_area ? penalty_area_time_ + dt : 0.0;
   out.set("self.penalty_area_time", penalty_area_time_);
+}
+
+void SoccerInputs::game_inputs(const model::WorldModel& world, TimePoint now,
+                               model::BehaviorInputs& out) {
+  using Phase = model::GameState::Phase;
+  // Without a kick-off: as long ago as the longest match (2 × 10 min) and more.
+  constexpr double kNoKickOff = 3600.0;  // s
+  const double since = game_.kick_off ? std::max(0.0, seconds(now - *game_.kick_off)) : kNoKickOff;
+  out.set("game.since_kick_off", since);
+  // The ball is in play once it has moved out of the circle; from then on this kick-off is over
+  // even if the ball rolls back to the spot.
+  if (game_.kick_off && world.ball &&
+      world.ball->track.position().norm() > config_.kick_off_radius) {
+    kick_off_played_ = game_.kick_off;
+  }
+  const bool on = game_.phase == Phase::playing && game_.kick_off &&
+                  kick_off_played_ != game_.kick_off && since <= config_.kick_off_time;
+  out.set("own_kick_off", truth(on && game_.own_kick_off));
+  out.set("opponent_kick_off", truth(on && !game_.own_kick_off));
 }
 
 }  // namespace csf::behavior

@@ -1,6 +1,7 @@
 // SoccerInputs: the propositions and features of CS Freiburg's networks, every cycle, from the
 // world model, the role, odometry and the command the robot executed (docs/behavior.md).
 #include <csf/model/behavior.hpp>
+#include <csf/model/game_state.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/sensors.hpp>
@@ -38,7 +39,13 @@ const csf::ParameterBindings<SoccerInputsConfig>& bindings() {
           .real("stall_min_omega", &C::stall_min_omega, "rad/s",
                 "a slower turn command is never a stall", {0.01, 20}, "stall_min_omega")
           .real("stall_progress", &C::stall_progress, "",
-                "stalled below this share of the commanded speed", {0.01, 0.99}, "stall_progress");
+                "stalled below this share of the commanded speed", {0.01, 0.99}, "stall_progress")
+          .real("kick_off_radius", &C::kick_off_radius, "m",
+                "a kick-off is over once the ball has left this circle around the centre spot",
+                {0.05, 3}, "kick_off_radius")
+          .real("kick_off_time", &C::kick_off_time, "s",
+                "a kick-off is over this long after the whistle at the latest", {0.1, 60},
+                "kick_off_time");
   return b;
 }
 
@@ -54,6 +61,7 @@ class SoccerInputs final : public csf::Component {
         .requires_<csf::model::Odometry>()
         .requires_<csf::model::AppliedCommand>()
         .requires_<csf::model::TeamInbox>()
+        .requires_<csf::model::GameState>()
         .provides<csf::model::BehaviorInputs>();
   }
 
@@ -69,6 +77,7 @@ class SoccerInputs final : public csf::Component {
     for (const auto& m : context.read<csf::model::TeamInbox>().messages) {
       inputs_->receive(m, context.now());
     }
+    inputs_->referee(context.read<csf::model::GameState>());
     // Odometry of this cycle only: a stale one would read as standing still.
     const auto* odometry =
         context.updated<csf::model::Odometry>() ? &context.read<csf::model::Odometry>() : nullptr;

@@ -4,6 +4,7 @@
 
 #include <csf/error.hpp>
 #include <csf/model/behavior.hpp>
+#include <csf/model/game_state.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/sensors.hpp>
@@ -40,6 +41,18 @@ TEST(SoccerInputsComponent, WritesTheInputsEveryCycle) {
   EXPECT_NEAR(in.get("ball.distance").value(), 1.0, 1e-12);
 }
 
+TEST(SoccerInputsComponent, ReadsTheRefereesKickOff) {
+  ComponentHarness h(plugin().registry(), "SoccerInputs", {{"kick_off_time", 3.0}});
+  feed(h, true);
+  h.put(csf::model::GameState{.phase = csf::model::GameState::Phase::playing,
+                              .kick_off = h.clock().now(),
+                              .own_kick_off = true});
+  h.put(csf::skills::test::world_of({-0.45, 0, 0}, 2, {}, {}, Eigen::Vector2d(0.0, 0.0)));
+  h.tick();
+  EXPECT_EQ(h.get<csf::model::BehaviorInputs>().get("own_kick_off"), 1.0);
+  EXPECT_EQ(h.get<csf::model::BehaviorInputs>().get("game.since_kick_off"), 0.0);
+}
+
 TEST(SoccerInputsComponent, StallsOnlyOnThisCyclesOdometry) {
   ComponentHarness fresh(plugin().registry(), "SoccerInputs");
   ComponentHarness stale(plugin().registry(), "SoccerInputs");
@@ -57,6 +70,8 @@ TEST(SoccerInputsComponent, RefusesParametersOutOfRange) {
   EXPECT_THROW(ComponentHarness(plugin().registry(), "SoccerInputs", {{"stall_progress", 1.5}}),
                csf::Error);
   EXPECT_THROW(ComponentHarness(plugin().registry(), "SoccerInputs", {{"field", "1999"}}),
+               csf::Error);
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "SoccerInputs", {{"kick_off_time", 0.0}}),
                csf::Error);
 }
 

@@ -214,12 +214,72 @@ TEST(SoccerInputs, TheGoalkeepersAngles) {
               csf::model::normalize_angle(kPi - facing), 1e-12);
 }
 
+TEST(SoccerInputs, TheOwnKickOffIsOnFromTheWhistleUntilTheBallLeavesTheCentre) {
+  using Phase = csf::model::GameState::Phase;
+  SoccerInputs s;
+  BehaviorInputs out;
+  const Pose2D kicker{-0.45, 0.0, 0.0};
+  auto at_ball = [&](Eigen::Vector2d ball, double t) {
+    s.update(with_ball(kicker, ball, at(t)), {}, nullptr, nullptr, at(t), out);
+  };
+  // No referee: no kick-off, and the last one "long ago".
+  at_ball({0.0, 0.0}, 0.5);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+  EXPECT_DOUBLE_EQ(value(out, "opponent_kick_off"), 0.0);
+  EXPECT_DOUBLE_EQ(value(out, "game.since_kick_off"), 3600.0);
+  // The own kick-off, whistled at 1 s: on while the ball is within 0.5 m of the spot.
+  s.referee({.phase = Phase::playing, .kick_off = at(1.0), .own_kick_off = true});
+  at_ball({0.05, 0.0}, 1.5);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 1.0);
+  EXPECT_DOUBLE_EQ(value(out, "opponent_kick_off"), 0.0);
+  EXPECT_NEAR(value(out, "game.since_kick_off"), 0.5, 1e-9);
+  at_ball({0.3, 0.35}, 1.6);  // 0.46 m out: still the kick-off
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 1.0);
+  at_ball({0.6, 0.0}, 1.7);  // played
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+  at_ball({0.0, 0.0}, 1.8);  // back on the spot: still played
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+  EXPECT_NEAR(value(out, "game.since_kick_off"), 0.8, 1e-9);
+  // The opponent's kick-off after a goal: theirs until the ball moves, and at most 5 s.
+  s.referee({.phase = Phase::stopped, .kick_off = at(1.0), .own_kick_off = true});
+  at_ball({0.0, 0.0}, 20.0);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+  s.referee({.phase = Phase::playing, .kick_off = at(22.0), .own_kick_off = false});
+  at_ball({0.0, 0.0}, 22.0);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+  EXPECT_DOUBLE_EQ(value(out, "opponent_kick_off"), 1.0);
+  EXPECT_DOUBLE_EQ(value(out, "game.since_kick_off"), 0.0);
+  at_ball({0.0, 0.0}, 27.0);
+  EXPECT_DOUBLE_EQ(value(out, "opponent_kick_off"), 1.0);
+  at_ball({0.0, 0.0}, 27.1);  // nobody moved the ball for longer than kick_off_time
+  EXPECT_DOUBLE_EQ(value(out, "opponent_kick_off"), 0.0);
+}
+
+TEST(SoccerInputs, AKickOffWithoutABallEstimateLastsItsTimeOnly) {
+  SoccerInputsConfig c;
+  c.kick_off_time = 2.0;
+  SoccerInputs s(c);
+  BehaviorInputs out;
+  s.referee(
+      {.phase = csf::model::GameState::Phase::playing, .kick_off = at(0.0), .own_kick_off = true});
+  s.update(world_of({-0.45, 0.0, 0.0}, 2), {}, nullptr, nullptr, at(1.9), out);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 1.0);
+  s.update(world_of({-0.45, 0.0, 0.0}, 2), {}, nullptr, nullptr, at(2.1), out);
+  EXPECT_DOUBLE_EQ(value(out, "own_kick_off"), 0.0);
+}
+
 TEST(SoccerInputsConfig, RejectsNonsense) {
   SoccerInputsConfig c;
   c.stall_progress = 1.5;
   EXPECT_THROW(SoccerInputs{c}, csf::Error);
   c = {};
   c.ball_lost_after = 0.0;
+  EXPECT_THROW(SoccerInputs{c}, csf::Error);
+  c = {};
+  c.kick_off_radius = 0.0;
+  EXPECT_THROW(SoccerInputs{c}, csf::Error);
+  c = {};
+  c.kick_off_time = -1.0;
   EXPECT_THROW(SoccerInputs{c}, csf::Error);
 }
 

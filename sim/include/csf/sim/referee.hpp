@@ -94,6 +94,8 @@
 #include <string>
 #include <vector>
 
+#include <csf/model/game_state.hpp>
+
 #include "csf/sim/config.hpp"
 #include "csf/sim/world.hpp"
 
@@ -210,6 +212,11 @@ class Referee {
   const std::vector<RefereeEvent>& events() const { return events_; }
   /// The events since the last call, in order.
   std::vector<RefereeEvent> take_new_events();
+  /// The referee's decisions as the team `team` is told them (the referee box): stopped before
+  /// the first kick-off, between a goal or the end of a half and the next kick-off, and after
+  /// full time; playing from a kick-off on. The last kick-off's time (its event's, in the
+  /// world's clock) and whether `team` kicked it off.
+  model::GameState game_state(Team team) const;
   /// The robot's current uninterrupted time in a penalty area that counts for it (0 outside).
   /// Throws config_invalid on an unknown robot.
   double time_in_penalty_area(int robot) const;

@@ -42,12 +42,15 @@
 // need nothing. Whatever the caller gives a player in field coordinates (e.g. a localization
 // start pose) it converts with frame().to_player().
 //
-// Inputs: a player's setup gets "csf.model.TeamInbox" (every player), "csf.sim.SimulatedRobot"
-// and "csf.model.AppliedCommand" (robot players) added to PlayerSetup::inputs when one of its
-// components or skills requires it and none provides it (and it is not listed yet), so a
-// setup that does not use them is scheduled exactly as written. The host writes the inbox and
-// the sensors every cycle regardless (an unused value is harmless), the applied command when
-// the player's blackboard has a slot for it.
+// Inputs: a player's setup gets "csf.model.TeamInbox" and "csf.model.GameState" (every player),
+// "csf.sim.SimulatedRobot" and "csf.model.AppliedCommand" (robot players) added to
+// PlayerSetup::inputs when one of its components or skills requires it and none provides it
+// (and it is not listed yet), so a setup that does not use them is scheduled exactly as
+// written. The host writes the inbox and the sensors every cycle regardless (an unused value is
+// harmless), the applied command and the game state when the player's blackboard has a slot for
+// them. The game state is the caller's: the referee's decisions as seen by this host's team
+// (set_game_state, in the players' own terms: "own" is this host's team); until it is set it
+// is the default, phase unknown.
 //
 // Failures never stop the host: a component that throws is in that player's CycleReport and
 // the other players run. What the host itself cannot do for a player (a command the world
@@ -66,6 +69,7 @@
 #include <string>
 #include <vector>
 
+#include <csf/model/game_state.hpp>
 #include <csf/player.hpp>
 #include <csf/registry.hpp>
 #include <csf/time.hpp>
@@ -125,6 +129,11 @@ class TeamHost {
   /// caller steps the world once after every host ran (World::step_cycle). Counts as a cycle.
   HostCycle run_cycle();
 
+  /// What every player of this host reads as csf.model.GameState from the next cycle on (the
+  /// kick-off time in the host's clock: now() of the cycle of the whistle).
+  void set_game_state(const model::GameState& state) { game_state_ = state; }
+  const model::GameState& game_state() const { return game_state_; }
+
   /// The world's time: where the next step() runs.
   TimePoint now() const;
   /// The control period (WorldConfig::control_period_s).
@@ -149,6 +158,7 @@ class TeamHost {
   FieldFrame frame_;
   std::vector<std::unique_ptr<Hosted>> players_;  // stable addresses: handlers point into them
   std::uint64_t cycle_ = 0;
+  model::GameState game_state_;
 };
 
 }  // namespace csf::sim

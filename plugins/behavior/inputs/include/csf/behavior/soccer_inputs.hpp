@@ -2,13 +2,14 @@
 // The propositions and features CS Freiburg's networks read (networks/common.ebn,
 // goalkeeper.ebn), computed from one player's world model, role and motion: the ball relative
 // to the robot, the goals, obstacles, the stall and penalty-area timers, the goalkeeper's
-// angles. Every name of csf::FeatureRegistry::builtin() and builtin_propositions() is written
-// every cycle, so a network may use any of them (docs/behavior.md lists the definitions).
-// No kernel plumbing: the SoccerInputs component and the tests drive it.
+// angles, the referee's kick-offs. Every name of csf::FeatureRegistry::builtin() and
+// builtin_propositions() is written every cycle, so a network may use any of them (docs/behavior.md
+// lists the definitions). No kernel plumbing: the SoccerInputs component and the tests drive it.
 #include <cstdint>
 #include <optional>
 
 #include <csf/model/behavior.hpp>
+#include <csf/model/game_state.hpp>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/sensors.hpp>
@@ -36,6 +37,10 @@ struct SoccerInputsConfig {
   bool bump_defense = true;           // bump_defense_enabled
   bool opponent_heading_tactics = true;
   int goalkeeper_number = 1;  // the teammate that is the keeper (not a pass target)
+  // A kick-off is on from the whistle until the ball (as the world model has it) has left this
+  // circle around the centre spot, or this long at most (the ball was never seen to move).
+  double kick_off_radius = 0.5;  // m
+  double kick_off_time = 5.0;    // s
   /// Throws csf::Error(parameter_range) naming the member.
   void validate() const;
 };
@@ -47,6 +52,9 @@ class SoccerInputs {
 
   /// The messages of this cycle (pass requests of teammates).
   void receive(const model::TeamMessage& message, TimePoint arrived);
+
+  /// What the referee has decided (csf/model/game_state.hpp), for this cycle and the next ones.
+  void referee(const model::GameState& game) { game_ = game; }
 
   /// Writes every input for `now`. `odometry` and `applied` may be absent (no stall detection).
   void update(const model::WorldModel& world, const model::RoleState& role,
@@ -61,12 +69,15 @@ class SoccerInputs {
   void obstacle_inputs(const model::WorldModel& world, model::BehaviorInputs& out) const;
   void timers(const model::WorldModel& world, const model::Odometry* odometry,
               const model::AppliedCommand* applied, TimePoint now, model::BehaviorInputs& out);
+  void game_inputs(const model::WorldModel& world, TimePoint now, model::BehaviorInputs& out);
 
   SoccerInputsConfig config_;
   std::optional<TimePoint> last_update_;
   double stall_time_ = 0.0;
   double penalty_area_time_ = 0.0;
   std::optional<TimePoint> last_pass_request_;
+  model::GameState game_;
+  std::optional<TimePoint> kick_off_played_;  // the whistle of the kick-off whose ball has moved
 };
 
 }  // namespace csf::behavior
