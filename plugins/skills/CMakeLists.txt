@@ -8,7 +8,7 @@ foreach(skill
     go_to_pos
     go_to_ball get_ball search_ball observe_ball free_from_stall wait_and_block
     leave_penalty_area turn_ball turn_away_ball
-    shoot_goal move_shoot_feint dribble_ball shoot_to_pos bump_shoot pass_ball wait_for_pass
+    shoot_goal move_shoot_feint dribble_ball shoot_to_pos bump_shoot pass_ball wait_for_pass kick_off
     goalkeeper)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${skill}/CMakeLists.txt")
     add_subdirectory(${skill})
