@@ -5,17 +5,17 @@
 // ordinary skills lost it there: GetBall and DribbleBall carried it into the nearest rusher, and
 // ShootToPos found every line to the goal area blocked by the waiting opponents (in 40 matches,
 // 85 of 407 goals against came within 10 s of CS Freiburg's own kick-off). So KickOff:
-//   1. chooses the kick line that keeps farthest from every other robot (the opponents also
-//      where they will be, running for the ball), among lines into the opponent half at
+//   1. chooses the kick line that keeps farthest from every other robot (the opponents where
+//      they will be, running for the ball: RaceModel), among lines into the opponent half at
 //      min_angle..max_angle either side of the field's axis; once, at the start, so that the
 //      robot can turn towards it all the way;
 //   2. drives onto the ball with the flippers open, already turning towards the line as far as
 //      the ball still comes into the mouth, until it is well in the mouth (the ball is taken to
 //      lie on the centre spot, where the referee put it, while its estimate is near there);
-//   3. closes the flippers and stops (one cycle, so the turn that follows cannot lose it), then
-//      turns with the ball to the line;
-//   4. kicks once aligned, and then stands with the flippers open so the ball is not caught
-//      again (docs/skills_ball.md).
+//   3. closes the flippers and turns with the ball to the line;
+//   4. kicks as soon as the ball would leave along the line, or along a line the race leaves
+//      free already, and then stands with the flippers open so the ball is not caught again
+//      (docs/skills_ball.md).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,7 +38,6 @@ namespace {
 
 namespace bp = csf::skills::ball_play;
 using csf::ParameterSpec;
-using csf::model::Flippers;
 using csf::model::MotionCommand;
 
 // The lines are sampled every kAngleStep between min_angle and max_angle, each side.

@@ -67,7 +67,10 @@ class ShootToPos final : public csf::Skill {
             ParameterSpec::real("aim_error", 0.2, "m", "allowed miss at the target when kicking")
                 .range(0.02, 1.0))
         .parameter(ParameterSpec::real("max_omega", 1.5, "rad/s", "turn rate with the ball")
-                       .range(0.1, 3.0));
+                       .range(0.1, 3.0))
+        .parameter(ParameterSpec::enumeration(
+            "when_blocked", "keep", {"keep", "least_blocked"},
+            "every line blocked: keep the ball, or kick along the line that is blocked least"));
     return spec.requires_<csf::model::WorldModel>().provides<MotionCommand>();
   }
 
@@ -80,6 +83,7 @@ class ShootToPos final : public csf::Skill {
     k_ = p.real("rebound_k");
     aim_error_ = p.real("aim_error");
     aim_.max_omega = p.real("max_omega");
+    kick_when_blocked_ = p.string("when_blocked") == "least_blocked";
   }
 
   void start(csf::Context& context) override {
@@ -96,8 +100,10 @@ class ShootToPos final : public csf::Skill {
   MotionCommand command_for(const bp::Situation& s) const {
     if (!s.ball) return bp::hold_still();
     const std::vector<csf::fields::Disc> robots = s.robots();
-    const std::optional<ShotLine> best = best_line(s, *s.ball, robots);
-    if (!best) return bp::hold_still();  // every line blocked: keep the ball
+    const Lines lines = best_line(s, *s.ball, robots);
+    const std::optional<ShotLine>& best = lines.best ? lines.best : lines.least_blocked;
+    if (!lines.best && !kick_when_blocked_) return bp::hold_still();  // every line blocked
+    if (!best) return bp::hold_still();
     bp::AimConfig aim = aim_;
     // Measured at the robot centre, the heading error grows into the miss over the whole way.
     aim.tolerance = std::clamp(aim_error_ / (best->length + body_.ball_rest_x()), 0.01, 0.2);
@@ -107,9 +113,16 @@ class ShootToPos final : public csf::Skill {
     return bp::kick_when_aligned(a, s.held, kick);
   }
 
-  std::optional<ShotLine> best_line(const bp::Situation& s, const Eigen::Vector2d& ball,
-                                    const std::vector<csf::fields::Disc>& robots) const {
+  struct Lines {
+    std::optional<ShotLine> best;           // the best line that is free
+    std::optional<ShotLine> least_blocked;  // of the direct lines on the field, the widest gap
+  };
+
+  Lines best_line(const bp::Situation& s, const Eigen::Vector2d& ball,
+                  const std::vector<csf::fields::Disc>& robots) const {
     std::optional<ShotLine> best;
+    std::optional<ShotLine> least_blocked;
+    double least_blocked_gap = 0.0;
     auto consider = [&](const std::vector<csf::fields::Segment>& legs,
                         const Eigen::Vector2d& target, bool rebound) {
       double gap = 1e9, length = 0.0;
@@ -119,6 +132,10 @@ class ShootToPos final : public csf::Skill {
       }
       // Off the field or through a goal wall: not a line the ball can take.
       if (!rebound && bp::clearance(legs.front(), {}, border_) <= 0.0) return;
+      if (!rebound && (!least_blocked || gap > least_blocked_gap)) {
+        least_blocked = ShotLine{legs.front().b, length, 0.0};
+        least_blocked_gap = gap;
+      }
       if (gap < kLeastGap) return;
       const double clear = std::min(1.0, (gap - kLeastGap) / kClearEnough);
       const double close = 1.0 - (target - goal_).norm() / (2 * target_distance_);
@@ -140,7 +157,7 @@ class ShootToPos final : public csf::Skill {
         }
       }
     }
-    return best;
+    return {best, least_blocked};
   }
 
   csf::sim::Field field_;
@@ -151,6 +168,7 @@ class ShootToPos final : public csf::Skill {
   double target_distance_ = 1.0;
   double k_ = 0.9;
   double aim_error_ = 0.2;
+  bool kick_when_blocked_ = false;
   bp::AimConfig aim_;
   MotionCommand last_;
 };

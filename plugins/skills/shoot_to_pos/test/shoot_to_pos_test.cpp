@@ -113,6 +113,27 @@ TEST(ShootToPos, WithoutWallsItKeepsTheBallWhenEveryLineIsBlocked) {
   EXPECT_TRUE(loop.ball->held());
 }
 
+TEST(ShootToPos, WithEveryLineBlockedItKicksAlongTheLeastBlockedOneWhenAsked) {
+  ComponentHarness skill(plugin().registry(), "ShootToPos",
+                         {{"field", "2002"}, {"when_blocked", "least_blocked"}});
+  const Pose2D start{0.0, 0.0, 0.0};
+  // A row as above, with a wider gap between the robots at y = -0.2 and y = 0.6 (0.8 m apart:
+  // still too narrow for a free line, 0.84 m, but the least blocked).
+  const std::vector<Pose2D> row{{2.2, -2.15, 0.0}, {2.2, -1.5, 0.0}, {2.2, -0.85, 0.0},
+                                {2.2, -0.2, 0.0},  {2.2, 0.6, 0.0},  {2.2, 1.25, 0.0},
+                                {2.2, 1.9, 0.0}};
+  ClosedLoop loop{skill, start, ScriptedBall::held_by(start), row};
+  loop.run(30, true);
+  ASSERT_EQ(loop.kicks(), 1u);
+  const KickEvent& kick = loop.ball->kicks().front();
+  // Forwards, through the widest gap: where the ball crosses the row, between -0.2 and 0.6.
+  ASSERT_GT(kick.velocity.x(), 0.0);
+  const double y = kick.from.y() + (2.2 - kick.from.x()) * kick.velocity.y() / kick.velocity.x();
+  RecordProperty("crosses_row_at", std::to_string(y));
+  EXPECT_GT(y, -0.2);
+  EXPECT_LT(y, 0.6);
+}
+
 TEST(ShootToPos, NeverKicksABallItDoesNotHold) {
   ComponentHarness skill(plugin().registry(), "ShootToPos");
   ClosedLoop loop{skill, {0.0, 0.0, 0.0}, ScriptedBall({0.9, 0.0})};
@@ -153,6 +174,8 @@ TEST(ShootToPos, RefusesParametersOutOfRange) {
   EXPECT_THROW(ComponentHarness(plugin().registry(), "ShootToPos", {{"target_distance", 0.0}}),
                csf::Error);
   EXPECT_THROW(ComponentHarness(plugin().registry(), "ShootToPos", {{"rebound_k", 3.0}}),
+               csf::Error);
+  EXPECT_THROW(ComponentHarness(plugin().registry(), "ShootToPos", {{"when_blocked", "push"}}),
                csf::Error);
 }
 
