@@ -4,7 +4,15 @@
 // or opponent, as the referee counts it), it heads for the nearest free point `margin` clear of
 // it on the field side, on a path from csf::skills::Navigator, announced through
 // csf.model.SkillOutbox. With no free way out (robots all round) it drives straight for the
-// nearest exit, slowly, pushing through. Outside every area it stands (docs/skills_approach.md).
+// nearest exit, slowly, pushing through. Pinned — commanded to move for kStuckTime without
+// getting anywhere, typically in the corner by the goal line with its front at the end wall,
+// where it cannot turn, or wedged between its keeper and a teammate — it drives straight along
+// its axis, the way with more room, for kBackOffTime, then plans again (match logs: field players
+// stood still like that for 1-22 s until the referee counted a violation). Outside every area it
+// stands (docs/skills_approach.md).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
@@ -14,13 +22,30 @@
 #include <csf/skills/field_scene.hpp>
 #include <csf/skills/navigator.hpp>
 #include <csf/skills/skill_parameters.hpp>
+#include <limits>
 #include <optional>
+#include <utility>
 
 #include "exit_point.hpp"
 
 namespace {
 
 namespace leave = csf::skills::leave_penalty_area;
+
+// Pinned: commands that should move the robot, and it stays within kProgress (and turns less
+// than kTurnProgress) this long.
+constexpr double kProgress = 0.03;     // m
+constexpr double kTurnProgress = 0.1;  // rad
+constexpr double kStuckTime = 0.8;     // s
+constexpr double kBackOffTime = 0.6;   // s
+constexpr double kBackOffSpeed = 0.3;  // m/s
+// A command moves the robot if it is at least this fast (driving or turning).
+constexpr double kMovingSpeed = 0.05;  // m/s
+constexpr double kMovingOmega = 0.3;   // rad/s
+
+double seconds(csf::Duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 
 class LeavePenaltyArea final : public csf::Skill {
  public:
@@ -72,12 +97,32 @@ class LeavePenaltyArea final : public csf::Skill {
     }
     if (!exit_) return;  // outside every area: stand
 
+    const csf::TimePoint now = context.now();
+    if (back_off_until_ && now < *back_off_until_) {
+      command.v = back_off_v_;
+      return;
+    }
+    if (pinned(world.self.pose(), now)) {
+      // Straight along its axis, the way with more room: often the only way a pinned
+      // differential drive can move at all.
+      const csf::model::Pose2D self = world.self.pose();
+      back_off_v_ = room_along(world, self, 1.0) >= room_along(world, self, -1.0) ? kBackOffSpeed
+                                                                                  : -kBackOffSpeed;
+      back_off_until_ = now + std::chrono::duration_cast<csf::Duration>(
+                                  std::chrono::duration<double>(kBackOffTime));
+      navigator_->reset();
+      anchor_.reset();
+      command.v = back_off_v_;
+      return;
+    }
+
     csf::skills::NavigationRequest request =
         csf::skills::navigation_request(context, field_, world, *exit_);
     request.push_when_blocked = true;  // boxed in by robots: push out rather than break the rule
     request.may_reverse = true;        // pinned, it cannot turn to an exit behind it
     const auto step = navigator_->step(request);
     command = step.command;
+    last_moving_ = std::abs(command.v) >= kMovingSpeed || std::abs(command.omega) >= kMovingOmega;
     if (auto message = csf::skills::announcement_message(step)) {
       outbox.messages.push_back(std::move(*message));
     }
@@ -89,6 +134,51 @@ class LeavePenaltyArea final : public csf::Skill {
     exit_.reset();
     exit_end_.reset();
     if (navigator_) navigator_->reset();
+    anchor_.reset();
+    back_off_until_.reset();
+    last_moving_ = false;
+  }
+
+  // Whether the robot has been told to move for kStuckTime and stayed where that began (within
+  // kProgress and kTurnProgress). The clock restarts whenever it gets somewhere, or was told to
+  // stand.
+  bool pinned(const csf::model::Pose2D& self, csf::TimePoint now) {
+    const bool progress =
+        anchor_ &&
+        ((self.position() - anchor_->pose.position()).norm() > kProgress ||
+         std::abs(csf::model::normalize_angle(self.theta - anchor_->pose.theta)) > kTurnProgress);
+    if (!last_moving_ || !anchor_ || progress) {
+      anchor_ = Anchor{self, now};
+      return false;
+    }
+    return seconds(now - anchor_->since) >= kStuckTime;
+  }
+
+  // How far the robot can drive straight forwards (sign 1) or backwards (-1) before its circle
+  // meets the border of the playing area or another robot's circle (negative: it touches one
+  // that way already).
+  double room_along(const csf::model::WorldModel& world, const csf::model::Pose2D& self,
+                    double sign) const {
+    const double r = csf::skills::Body{}.radius();
+    const Eigen::Vector2d p = self.position();
+    const Eigen::Vector2d u = sign * Eigen::Vector2d(std::cos(self.theta), std::sin(self.theta));
+    const csf::sim::Rect a = field_.playing_area();
+    double room = std::numeric_limits<double>::infinity();
+    if (u.x() > 1e-9) room = std::min(room, (a.x_max - p.x()) / u.x());
+    if (u.x() < -1e-9) room = std::min(room, (a.x_min - p.x()) / u.x());
+    if (u.y() > 1e-9) room = std::min(room, (a.y_max - p.y()) / u.y());
+    if (u.y() < -1e-9) room = std::min(room, (a.y_min - p.y()) / u.y());
+    room -= r;
+    for (const auto* robots : {&world.teammates, &world.opponents}) {
+      for (const auto& other : *robots) {
+        const Eigen::Vector2d d = other.track.position() - p;
+        const double along = d.dot(u);
+        const double lateral = std::abs(d.x() * u.y() - d.y() * u.x());
+        if (along <= 0.0 || lateral >= 2 * r) continue;  // behind, or passed beside
+        room = std::min(room, along - std::sqrt(4 * r * r - lateral * lateral));
+      }
+    }
+    return room;
   }
 
   csf::sim::Field field_;
@@ -97,6 +187,14 @@ class LeavePenaltyArea final : public csf::Skill {
   double clearance_ = 0.46;
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
+  struct Anchor {
+    csf::model::Pose2D pose;
+    csf::TimePoint since;
+  };
+  std::optional<Anchor> anchor_;  // where the robot stood when it last got somewhere
+  bool last_moving_ = false;      // the last command should have moved the robot
+  std::optional<csf::TimePoint> back_off_until_;
+  double back_off_v_ = 0.0;
 };
 
 }  // namespace

@@ -132,6 +132,65 @@ TEST(LeavePenaltyArea, BoxedInItPushesOutInsteadOfStanding) {
   EXPECT_GT(run.pose.x, -3.5);  // the nearest way out: forwards
 }
 
+TEST(LeavePenaltyArea, PinnedAtTheEndWallItBacksStraightOffAndThenLeaves) {
+  // In the corner by the own goal line, its front at the end wall (x = -4.5): in the simulator
+  // it cannot turn there. The test pins it for 0.8 s (the pose does not follow the commands),
+  // then lets it drive.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  RoleState role;
+  role.role = Role::active;
+  skill.put(role);
+  skill.put(TeamPaths{});
+  Pose2D pose{-4.2, 1.48, -2.81};
+  std::vector<MotionCommand> commands;
+  double left_after = -1.0;
+  for (int k = 0; k < 60; ++k) {
+    skill.put(world_of(pose, 2));
+    skill.tick();
+    commands.push_back(skill.get<MotionCommand>());
+    if (k >= 8) pose = drive(pose, commands.back(), kPeriod);
+    if (left_after < 0 && !in_area(csf::sim::Field::rules_2001(), End::own, pose)) {
+      left_after = (k + 1) * kPeriod;
+    }
+  }
+  for (int k = 0; k < 8; ++k) {
+    const auto& c = commands[static_cast<std::size_t>(k)];
+    EXPECT_TRUE(std::abs(c.v) > 0.05 || std::abs(c.omega) > 0.3) << "cycle " << k;
+  }
+  // After 0.8 s without progress: straight back, away from the wall ahead (the way with more
+  // room), for 0.6 s.
+  for (int k = 8; k < 14; ++k) {
+    const auto& c = commands[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(c.v, -0.3, 1e-12) << "cycle " << k;
+    EXPECT_EQ(c.omega, 0.0) << "cycle " << k;
+  }
+  EXPECT_NE(commands[14].v, -0.3);  // planning again
+  EXPECT_GT(left_after, 0.0);
+  EXPECT_LT(left_after, 4.0);
+}
+
+TEST(LeavePenaltyArea, PinnedWithATeammateBehindItDrivesForwards) {
+  // Facing -y near the own goal line, a teammate touching it from behind: backing off would
+  // push into the teammate, so it drives forwards, where there is room.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  RoleState role;
+  role.role = Role::active;
+  skill.put(role);
+  skill.put(TeamPaths{});
+  const Pose2D pose{-3.95, 1.45, -1.6};
+  const std::vector<csf::skills::test::Robot> mates{{{-3.97, 1.95, 3.0}, 3}};
+  std::vector<MotionCommand> commands;
+  for (int k = 0; k < 12; ++k) {  // pinned throughout
+    skill.put(world_of(pose, 2, mates));
+    skill.tick();
+    commands.push_back(skill.get<MotionCommand>());
+  }
+  EXPECT_NEAR(commands[8].v, 0.3, 1e-12);
+  EXPECT_EQ(commands[8].omega, 0.0);
+}
+
 TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {
   // Just inside the own area, facing the own goal: the way out is 0.6 m behind it. Pinned by
   // opponents a robot often cannot turn (match logs), so it backs out without turning round.
