@@ -27,6 +27,10 @@ using csf::match::MatchOptions;
 MatchOptions short_match(double seconds) {
   MatchOptions o;
   o.seed = 5;
+  // A bound on the planner's iterations, not its 5 ms of wall time: the same match on any
+  // machine and in any build (the sanitizers' build is several times slower), so that what the
+  // tests below assert of the play is decided once, not by the CPU.
+  o.plan_iterations = 100;
   o.half_seconds = seconds;
   o.halves = 1;
   o.networks = CSF_NETWORKS_DIR;
@@ -80,10 +84,11 @@ TEST(MatchLog, HasAHeaderOneLinePerCycleAndASummary) {
   const auto log = csf::match::read_match_log(played_log());
   EXPECT_EQ(log.header.at("format"), "csf-match-log");
   EXPECT_EQ(log.header.at("seed"), 5);
-  // The options that decide the play: the defaults against the rushers.
+  // The options that decide the play: the defaults against the rushers, and short_match's
+  // planner bound.
   EXPECT_EQ(log.header.at("bump_defense"), false);
   EXPECT_EQ(log.header.at("opponent_heading_tactics"), false);
-  EXPECT_EQ(log.header.at("plan_iterations"), 0);
+  EXPECT_EQ(log.header.at("plan_iterations"), 100);  // short_match's
   EXPECT_EQ(log.header.at("rushers").at("perception"), "camera");
   EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_fov_deg").get<double>(), 90.0);
   EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_range").get<double>(), 5.0);
@@ -277,9 +282,9 @@ TEST_P(FreiburgAgainstFreiburg, BothTeamsPlayInTheirOwnFrames) {
   EXPECT_GT(own_localized, cycles * 4 * 3 / 4);
   EXPECT_GT(other_localized, cycles * 4 * 3 / 4);
   // Unique roles nearly always. Not 90 %: on the 2002 field the own kick-off sends the ball into
-  // the second team's half, where it sticks at their goal and is dropped at (-2.25, 1.25) after
-  // 21 s; one of their players has not seen it there yet, rates its active utility without it,
-  // and two of them are active for the last 3.4 s (86 % unique).
+  // the second team's half, where it sticks by their goal and is dropped at (-2.25, 1.25) after
+  // 19 s; their players have not all seen it there yet, rate their utilities on different
+  // balls, and two of them hold the same role for most of the last 4 s (84 % unique).
   EXPECT_GT(other_roles_unique, cycles * 4 / 5);
   EXPECT_LT(own_keeper_off, 1.8);
   EXPECT_LT(other_keeper_off, 1.8);
