@@ -89,6 +89,7 @@ add_executable(sim_tests sim/world_test.cpp sim/field_test.cpp sim/config_test.c
   sim/sensors_suite_test.cpp
   sim/referee_test.cpp
   sim/referee_ball_test.cpp
+  sim/referee_game_state_test.cpp
   sim/render_test.cpp
   sim/team_host_test.cpp
   sim/field_frame_test.cpp

@@ -127,11 +127,8 @@ std::vector<RefereeEvent> Referee::take_new_events() {
 }
 
 model::GameState Referee::game_state(Team team) const {
+  // Before the first kick-off there is no kick-off event: stopped, nothing whistled.
   model::GameState state;
-  if (state_ == State::not_started) {
-    state.phase = model::GameState::Phase::stopped;
-    return state;
-  }
   state.phase = state_ == State::playing ? model::GameState::Phase::playing
                                          : model::GameState::Phase::stopped;
   const auto last = std::find_if(events_.rbegin(), events_.rend(), [](const RefereeEvent& e) {

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -23,7 +22,6 @@
 namespace {
 
 using namespace referee_test;
-using csf::model::GameState;
 
 // --- Kick-off ----------------------------------------------------------------------------------
 
@@ -193,17 +191,8 @@ TEST_P(RefereeGoal, CountsOnceForTheRightTeamAndTheConcedingTeamKicksOff) {
   const Shot shot = GetParam();
   World world(match_world(2, 2));
   Referee referee(world, {.restart_pause_s = 1.0});
-  EXPECT_EQ(referee.game_state(Team::own).phase, GameState::Phase::stopped);
-  EXPECT_FALSE(referee.game_state(Team::own).kick_off);
   referee.kick_off(Team::own);
   referee.take_new_events();
-  // What each team is told: play from the kick-off at 0, the own team's.
-  for (const Team team : {Team::own, Team::opponent}) {
-    const GameState told = referee.game_state(team);
-    EXPECT_EQ(told.phase, GameState::Phase::playing);
-    EXPECT_EQ(told.kick_off, csf::TimePoint{});
-    EXPECT_EQ(told.own_kick_off, team == Team::own);
-  }
   world.place_ball(shot.x, shot.y, shot.vx, 0.0);
   // Roll until the referee sees the goal.
   for (int i = 0; i < 50 && referee.in_play(); ++i) {
@@ -220,7 +209,6 @@ TEST_P(RefereeGoal, CountsOnceForTheRightTeamAndTheConcedingTeamKicksOff) {
   const Score expected = shot.scorer == Team::own ? Score{1, 0} : Score{0, 1};
   EXPECT_EQ(referee.score(), expected);
   const double goal_time = goals[0].t_s;
-  EXPECT_EQ(referee.game_state(Team::own).phase, GameState::Phase::stopped);
 
   // The ball lies in the goal during the pause: still one goal. Then the kick-off.
   play(world, referee, 1.0);
@@ -231,12 +219,6 @@ TEST_P(RefereeGoal, CountsOnceForTheRightTeamAndTheConcedingTeamKicksOff) {
   EXPECT_NEAR(restart[0].t_s - goal_time, 1.0, 1e-9);
   EXPECT_TRUE(referee.in_play());
   const Team conceding = shot.scorer == Team::own ? Team::opponent : Team::own;
-  for (const Team team : {Team::own, Team::opponent}) {
-    const GameState told = referee.game_state(team);
-    EXPECT_EQ(told.phase, GameState::Phase::playing);
-    EXPECT_EQ(told.kick_off, csf::TimePoint(csf::from_seconds(restart[0].t_s)));
-    EXPECT_EQ(told.own_kick_off, team == conceding);
-  }
   expect_kick_off_placement(world, conceding, {});
   play(world, referee, 3.0);
   EXPECT_EQ(referee.score(), expected);
@@ -299,12 +281,6 @@ TEST(RefereeHalves, HalfTimeSwapsTheKickOffAndFullTimeFinishes) {
   EXPECT_NEAR(events[3].t_s, 2.5, 1e-9);
   EXPECT_TRUE(referee.finished());
   EXPECT_FALSE(referee.in_play());
-  // After full time: stopped, the last kick-off (the second half's, the own team's) remembered.
-  const GameState told = referee.game_state(Team::own);
-  EXPECT_EQ(told.phase, GameState::Phase::stopped);
-  EXPECT_EQ(told.kick_off, csf::TimePoint(std::chrono::milliseconds(1500)));
-  EXPECT_TRUE(told.own_kick_off);
-  EXPECT_FALSE(referee.game_state(Team::opponent).own_kick_off);
   EXPECT_EQ(referee.half(), 2);
   // After full time nothing more happens, and there is no more kick-off.
   world.place_ball(3.8, 0.0, 3.0, 0.0);

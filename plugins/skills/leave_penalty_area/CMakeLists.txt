@@ -1,7 +1,8 @@
 # csf_skill_leave_penalty_area: LeavePenaltyArea, the path out of the penalty area (10-seconds
 # rule).
 csf_add_plugin(NAME csf_skill_leave_penalty_area
-               SOURCES src/leave_penalty_area.cpp src/exit_point.cpp LINK csf::skill_support)
+               SOURCES src/leave_penalty_area.cpp src/exit_point.cpp
+               LINK csf::skill_support csf::skill_ball_play)
 
 if(CSF_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -152,8 +152,7 @@ class KickOff final : public csf::Skill {
     race_.ball_speed = bp::kick_speed(kick_);
   }
 
-  void start(csf::Context& context) override {
-    last_ = bp::current_motion(context.read<csf::model::WorldModel>());
+  void start(csf::Context&) override {
     closed_ = false;
     line_.reset();
     kicked_ = false;
@@ -164,9 +163,8 @@ class KickOff final : public csf::Skill {
     const auto& world = context.read<csf::model::WorldModel>();
     const bp::Situation s = bp::situation_of(world, body_);
     const double dt = csf::seconds(context.period());
-    last_ = command_for(s, world.self.state(4), dt);
+    context.write<MotionCommand>() = command_for(s, world.self.state(4), dt);
     elapsed_ += dt;
-    context.write<MotionCommand>() = last_;
   }
 
  private:
@@ -301,7 +299,6 @@ class KickOff final : public csf::Skill {
   double max_angle_ = 0.70;
   bp::AimConfig aim_;
   csf::model::Kick kick_ = csf::model::Kick::strong;
-  MotionCommand last_;
   bool closed_ = false;         // the flippers are closed on the ball
   std::optional<double> line_;  // rad: where the kick goes, chosen at the start
   bool kicked_ = false;

@@ -10,21 +10,21 @@
 // its axis, the way with more room, for kBackOffTime, then plans again (match logs: field players
 // stood still like that for 1-22 s until the referee counted a violation). Outside every area it
 // stands (docs/skills_approach.md).
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
+#include <csf/skills/ball_play/steering.hpp>
 #include <csf/skills/body.hpp>
 #include <csf/skills/field_scene.hpp>
 #include <csf/skills/navigator.hpp>
 #include <csf/skills/skill_parameters.hpp>
-#include <limits>
+#include <csf/time.hpp>
+#include <numbers>
 #include <optional>
-#include <utility>
+#include <vector>
 
 #include "exit_point.hpp"
 
@@ -43,9 +43,8 @@ constexpr double kBackOffSpeed = 0.3;  // m/s
 constexpr double kMovingSpeed = 0.05;  // m/s
 constexpr double kMovingOmega = 0.3;   // rad/s
 
-double seconds(csf::Duration d) {
-  return std::chrono::duration<double>(d).count();
-}
+// How far ahead room_along looks: more than the back-off drives.
+constexpr double kRoomRange = 2.0;  // m
 
 class LeavePenaltyArea final : public csf::Skill {
  public:
@@ -108,8 +107,7 @@ class LeavePenaltyArea final : public csf::Skill {
       const csf::model::Pose2D self = world.self.pose();
       back_off_v_ = room_along(world, self, 1.0) >= room_along(world, self, -1.0) ? kBackOffSpeed
                                                                                   : -kBackOffSpeed;
-      back_off_until_ = now + std::chrono::duration_cast<csf::Duration>(
-                                  std::chrono::duration<double>(kBackOffTime));
+      back_off_until_ = now + csf::from_seconds(kBackOffTime);
       navigator_->reset();
       anchor_.reset();
       command.v = back_off_v_;
@@ -151,34 +149,21 @@ class LeavePenaltyArea final : public csf::Skill {
       anchor_ = Anchor{self, now};
       return false;
     }
-    return seconds(now - anchor_->since) >= kStuckTime;
+    return csf::seconds(now - anchor_->since) >= kStuckTime;
   }
 
-  // How far the robot can drive straight forwards (sign 1) or backwards (-1) before its circle
-  // meets the border of the playing area or another robot's circle (negative: it touches one
-  // that way already).
+  // How far the robot can drive straight forwards (sign 1) or backwards (-1) before its centre
+  // meets the border or its circle another robot's (0: it touches one that way already).
   double room_along(const csf::model::WorldModel& world, const csf::model::Pose2D& self,
                     double sign) const {
     const double r = csf::skills::Body{}.radius();
-    const Eigen::Vector2d p = self.position();
-    const Eigen::Vector2d u = sign * Eigen::Vector2d(std::cos(self.theta), std::sin(self.theta));
-    const csf::sim::Rect a = field_.playing_area();
-    double room = std::numeric_limits<double>::infinity();
-    if (u.x() > 1e-9) room = std::min(room, (a.x_max - p.x()) / u.x());
-    if (u.x() < -1e-9) room = std::min(room, (a.x_min - p.x()) / u.x());
-    if (u.y() > 1e-9) room = std::min(room, (a.y_max - p.y()) / u.y());
-    if (u.y() < -1e-9) room = std::min(room, (a.y_min - p.y()) / u.y());
-    room -= r;
-    for (const auto* robots : {&world.teammates, &world.opponents}) {
-      for (const auto& other : *robots) {
-        const Eigen::Vector2d d = other.track.position() - p;
-        const double along = d.dot(u);
-        const double lateral = std::abs(d.x() * u.y() - d.y() * u.x());
-        if (along <= 0.0 || lateral >= 2 * r) continue;  // behind, or passed beside
-        room = std::min(room, along - std::sqrt(4 * r * r - lateral * lateral));
-      }
+    std::vector<csf::fields::Disc> robots;
+    for (const auto* list : {&world.teammates, &world.opponents}) {
+      for (const auto& other : *list) robots.push_back({other.track.position(), r});
     }
-    return room;
+    const double heading = sign > 0.0 ? self.theta : self.theta + std::numbers::pi;
+    return csf::skills::ball_play::room_ahead(field_, self.position(), heading, robots, r,
+                                              kRoomRange);
   }
 
   csf::sim::Field field_;

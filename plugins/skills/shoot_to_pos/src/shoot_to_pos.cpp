@@ -100,9 +100,10 @@ class ShootToPos final : public csf::Skill {
   MotionCommand command_for(const bp::Situation& s) const {
     if (!s.ball) return bp::hold_still();
     const std::vector<csf::fields::Disc> robots = s.robots();
-    const Lines lines = best_line(s, *s.ball, robots);
-    const std::optional<ShotLine>& best = lines.best ? lines.best : lines.least_blocked;
-    if (!lines.best && !kick_when_blocked_) return bp::hold_still();  // every line blocked
+    const Lines lines = lines_from(s, *s.ball, robots);
+    // Every line blocked: keep the ball, or take the least blocked one.
+    const std::optional<ShotLine>& best =
+        lines.best || !kick_when_blocked_ ? lines.best : lines.least_blocked;
     if (!best) return bp::hold_still();
     bp::AimConfig aim = aim_;
     // Measured at the robot centre, the heading error grows into the miss over the whole way.
@@ -118,8 +119,8 @@ class ShootToPos final : public csf::Skill {
     std::optional<ShotLine> least_blocked;  // of the direct lines on the field, the widest gap
   };
 
-  Lines best_line(const bp::Situation& s, const Eigen::Vector2d& ball,
-                  const std::vector<csf::fields::Disc>& robots) const {
+  Lines lines_from(const bp::Situation& s, const Eigen::Vector2d& ball,
+                   const std::vector<csf::fields::Disc>& robots) const {
     std::optional<ShotLine> best;
     std::optional<ShotLine> least_blocked;
     double least_blocked_gap = 0.0;
