@@ -90,6 +90,21 @@ TEST_F(LintCli, TheShippedNetworksLintCleanAgainstTheShippedSkills) {
   EXPECT_NE(r.out.find("2 files checked: 0 errors, 0 warnings"), std::string::npos) << r.out;
 }
 
+TEST_F(LintCli, PluginsTakesOneDirectoryAndTheFilesAfterItAreLinted) {
+  // "--plugins DIR a b": DIR is the plugin directory, a and b are both linted (a greedy option
+  // took a for a plugin library and refused it).
+  const auto a = write("a.ebn", kGood);
+  const auto b = write("b.ebn", kGood);
+  const auto r = run(fmt::format("lint --plugins {} {} {}", CSF_BUILD_PLUGIN_DIR, a, b));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 files checked: 0 errors, 0 warnings"), std::string::npos) << r.out;
+  // Repeated, it takes one directory each time.
+  const auto twice =
+      run(fmt::format("lint --plugins {0} --plugins {0} {1} {2}", CSF_BUILD_PLUGIN_DIR, a, b));
+  EXPECT_EQ(twice.status, 0) << twice.out;
+  EXPECT_NE(twice.out.find("2 files checked"), std::string::npos) << twice.out;
+}
+
 TEST_F(LintCli, PluginsCheckSkillsAndTheirParameters) {
   const auto good = write("good.ebn", kGood);
   auto r = run(fmt::format("lint --plugins {} {}", CSF_BUILD_PLUGIN_DIR, good));
