@@ -16,6 +16,7 @@
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
+#include <csf/skills/ball_play/situation.hpp>
 #include <csf/skills/ball_play/steering.hpp>
 #include <csf/skills/body.hpp>
 #include <csf/skills/field_scene.hpp>
@@ -43,7 +44,7 @@ constexpr double kBackOffSpeed = 0.3;  // m/s
 constexpr double kMovingSpeed = 0.05;  // m/s
 constexpr double kMovingOmega = 0.3;   // rad/s
 
-// How far ahead room_along looks: more than the back-off drives.
+// How far ahead the back-off direction looks at the room: more than the back-off drives.
 constexpr double kRoomRange = 2.0;  // m
 
 class LeavePenaltyArea final : public csf::Skill {
@@ -104,9 +105,7 @@ class LeavePenaltyArea final : public csf::Skill {
     if (pinned(world.self.pose(), now)) {
       // Straight along its axis, the way with more room: often the only way a pinned
       // differential drive can move at all.
-      const csf::model::Pose2D self = world.self.pose();
-      back_off_v_ = room_along(world, self, 1.0) >= room_along(world, self, -1.0) ? kBackOffSpeed
-                                                                                  : -kBackOffSpeed;
+      back_off_v_ = kBackOffSpeed * back_off_sign(world);
       back_off_until_ = now + csf::from_seconds(kBackOffTime);
       navigator_->reset();
       anchor_.reset();
@@ -152,18 +151,18 @@ class LeavePenaltyArea final : public csf::Skill {
     return csf::seconds(now - anchor_->since) >= kStuckTime;
   }
 
-  // How far the robot can drive straight forwards (sign 1) or backwards (-1) before its centre
-  // meets the border or its circle another robot's (0: it touches one that way already).
-  double room_along(const csf::model::WorldModel& world, const csf::model::Pose2D& self,
-                    double sign) const {
+  // +1 if the robot has at least as much room driving straight forwards as backwards, else -1:
+  // room until its centre meets the border or its circle another robot's.
+  double back_off_sign(const csf::model::WorldModel& world) const {
+    const csf::model::Pose2D self = world.self.pose();
     const double r = csf::skills::Body{}.radius();
-    std::vector<csf::fields::Disc> robots;
-    for (const auto* list : {&world.teammates, &world.opponents}) {
-      for (const auto& other : *list) robots.push_back({other.track.position(), r});
-    }
-    const double heading = sign > 0.0 ? self.theta : self.theta + std::numbers::pi;
-    return csf::skills::ball_play::room_ahead(field_, self.position(), heading, robots, r,
-                                              kRoomRange);
+    const std::vector<csf::fields::Disc> robots =
+        csf::skills::ball_play::situation_of(world).robots();
+    const auto room = [&](double heading) {
+      return csf::skills::ball_play::room_ahead(field_, self.position(), heading, robots, r,
+                                                kRoomRange);
+    };
+    return room(self.theta) >= room(self.theta + std::numbers::pi) ? 1.0 : -1.0;
   }
 
   csf::sim::Field field_;

@@ -46,6 +46,14 @@ bool in_area(const csf::sim::Field& field, End end, const Pose2D& p) {
   return field.penalty_area(end).contains(p.position(), kRobotRadius);
 }
 
+// What the skill reads besides the world: the player's role and the team's paths (none).
+void give_role(ComponentHarness& skill, Role role) {
+  RoleState state;
+  state.role = role;
+  skill.put(state);
+  skill.put(TeamPaths{});
+}
+
 struct Leave {
   Pose2D pose;
   double seconds_to_leave = -1.0;  // until no part of the body is in the area
@@ -59,10 +67,7 @@ Leave leave(Pose2D start, End end, const std::vector<Pose2D>& opponents, int cyc
   csf::skills::test::seed();
   ComponentHarness skill(plugin().registry(), "LeavePenaltyArea", parameters);
   const csf::sim::Field field = csf::sim::Field::of_rules(rules);
-  RoleState role;
-  role.role = Role::support;
-  skill.put(role);
-  skill.put(TeamPaths{});
+  give_role(skill, Role::support);
   Leave run{start};
   for (int k = 0; k < cycles; ++k) {
     skill.put(world_of(run.pose, 2, {}, opponents));
@@ -138,10 +143,7 @@ TEST(LeavePenaltyArea, PinnedAtTheEndWallItBacksStraightOffAndThenLeaves) {
   // then lets it drive.
   csf::skills::test::seed();
   ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
-  RoleState role;
-  role.role = Role::active;
-  skill.put(role);
-  skill.put(TeamPaths{});
+  give_role(skill, Role::active);
   Pose2D pose{-4.2, 1.48, -2.81};
   std::vector<MotionCommand> commands;
   double left_after = -1.0;
@@ -175,10 +177,7 @@ TEST(LeavePenaltyArea, PinnedWithATeammateBehindItDrivesForwards) {
   // push into the teammate, so it drives forwards, where there is room.
   csf::skills::test::seed();
   ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
-  RoleState role;
-  role.role = Role::active;
-  skill.put(role);
-  skill.put(TeamPaths{});
+  give_role(skill, Role::active);
   const Pose2D pose{-3.95, 1.45, -1.6};
   const std::vector<csf::skills::test::Robot> mates{{{-3.97, 1.95, 3.0}, 3}};
   std::vector<MotionCommand> commands;
