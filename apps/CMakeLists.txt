@@ -18,9 +18,8 @@ add_executable(csf
   src/match_command.cpp
   src/report_command.cpp)
 target_link_libraries(csf PRIVATE csf::match csf::kernel csf::dsl csf::sim csf::perception csf::fields CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
-# `csf field render` reads the shipped field definitions unless --definitions says otherwise.
-target_compile_definitions(csf PRIVATE CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions"
-                                       CSF_NETWORKS_DIR="${PROJECT_SOURCE_DIR}/networks")
+# `csf match` and `csf field render` read the shipped networks and field definitions
+# (csf::shipped_data_dir) unless told otherwise.
 set_target_properties(csf PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -19,3 +19,11 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/csfConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/csfConfig.cmake ${CMAKE_BINARY_DIR}/csfConfigVersion.cmake
   cmake/CsfPlugin.cmake DESTINATION ${CSF_CMAKE_DIR})
+
+# The shipped data the installed csf and plugins read by default (csf/shipped_data.hpp):
+# <prefix>/share/csf/{networks,fields,strategy}.
+install(DIRECTORY networks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csf/networks
+  FILES_MATCHING PATTERN "*.ebn" PATTERN "README.md")
+install(DIRECTORY fields/definitions/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csf/fields
+  FILES_MATCHING PATTERN "*.toml")
+install(FILES plugins/strategy/data/competence_areas.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/csf/strategy)

@@ -9,6 +9,8 @@ add_library(csf_kernel SHARED
   src/shared_library.cpp
   src/plugin_loader.cpp
   src/plugin_search_path.cpp
+  src/kernel_location.cpp
+  src/shipped_data.cpp
   src/registry.cpp
   src/schedule.cpp
   src/player.cpp
@@ -43,6 +45,10 @@ set_target_properties(csf_kernel PROPERTIES
 
 # Paths the loader searches by default: the build tree's plugins (only while that tree exists)
 # and the installed plugin directory relative to the installed library.
+# <prefix>/share/csf seen from <prefix>/lib (or lib/<multiarch>): relative, so that
+# `cmake --install --prefix` may choose the prefix.
+file(RELATIVE_PATH CSF_DATA_FROM_LIBDIR "/prefix/${CMAKE_INSTALL_LIBDIR}"
+     "/prefix/${CMAKE_INSTALL_DATADIR}/csf")
 configure_file(src/build_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/build_paths.hpp @ONLY)
 configure_file(include/csf/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/csf/version.hpp @ONLY)
 target_include_directories(csf_kernel PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)

@@ -15,7 +15,8 @@ add_executable(kernel_tests
   kernel/transport_test.cpp
   kernel/toml_reader_test.cpp
   kernel/cycle_stages_test.cpp
-  kernel/file_watch_test.cpp)
+  kernel/file_watch_test.cpp
+  kernel/shipped_data_test.cpp)
 target_link_libraries(kernel_tests PRIVATE csf::kernel csf::toml_reader csf::testing GTest::gtest_main GTest::gmock csf_warnings)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kernel_tests PRIVATE

@@ -11,6 +11,7 @@
 #include "csf/error.hpp"
 #include "csf/fields/preferred_pose.hpp"
 #include "csf/fields/scene.hpp"
+#include "csf/shipped_data.hpp"
 #include "csf/sim/render.hpp"
 
 namespace csf::app {
@@ -113,7 +114,7 @@ int field_render_command(const FieldRenderOptions& options) {
     return 2;
   }
   const std::filesystem::path dir = options.definitions.empty()
-                                        ? std::filesystem::path(CSF_FIELDS_DEFINITIONS_DIR)
+                                        ? shipped_data_dir(ShippedData::role_fields)
                                         : options.definitions;
   fields::ParsedScene scene;
   fields::ParsedDefinition definition;

@@ -11,6 +11,7 @@
 #include <csf/match/match.hpp>
 #include <csf/match/match_config.hpp>
 #include <csf/match/match_log.hpp>
+#include <csf/shipped_data.hpp>
 
 #include "commands.hpp"
 
@@ -26,7 +27,7 @@ std::string score_text(const sim::Score& s) {
 
 int match_command(const MatchCommandOptions& cli) {
   match::MatchOptions options;
-  options.networks = CSF_NETWORKS_DIR;
+  options.networks = shipped_data_dir(ShippedData::networks);
   try {
     if (!cli.config.empty()) {
       const auto problems = match::read_match_config(cli.config, options);

@@ -1,4 +1,3 @@
-#include <dlfcn.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,21 +7,9 @@
 
 #include "build_paths.hpp"
 #include "csf/plugin_loader.hpp"
+#include "kernel_location.hpp"
 
 namespace csf {
-
-namespace {
-
-// The directory holding libcsf_kernel.so, to find <prefix>/lib/csf/plugins of an installed copy.
-std::filesystem::path kernel_library_dir() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&kernel_abi_version), &info) != 0 && info.dli_fname) {
-    return std::filesystem::path(info.dli_fname).parent_path();
-  }
-  return {};
-}
-
-}  // namespace
 
 std::vector<std::filesystem::path> plugin_search_path(
     const std::vector<std::filesystem::path>& explicit_dirs, bool include_defaults) {
@@ -37,11 +24,9 @@ std::vector<std::filesystem::path> plugin_search_path(
     std::error_code ec;
     // The build tree's plugins, when this kernel was loaded from that build tree.
     const std::filesystem::path build_dir = CSF_BUILD_PLUGIN_DIR;
-    const std::filesystem::path lib_dir = kernel_library_dir();
+    const std::filesystem::path lib_dir = detail::kernel_library_dir();
     // Only the kernel library of the build tree itself searches there, not an installed copy.
-    const bool kernel_in_build_tree =
-        !lib_dir.empty() && std::filesystem::equivalent(lib_dir, CSF_BUILD_KERNEL_DIR, ec);
-    if (kernel_in_build_tree && std::filesystem::is_directory(build_dir, ec)) {
+    if (detail::kernel_in_build_tree() && std::filesystem::is_directory(build_dir, ec)) {
       path.push_back(build_dir);
     }
     // <prefix>/lib/csf/plugins beside an installed kernel.

@@ -13,7 +13,7 @@ target_include_directories(csf_strategy_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(csf_strategy_logic
   PUBLIC csf::kernel Eigen3::Eigen
   PRIVATE csf::fields csf::toml_reader fmt::fmt csf_warnings)
-# The shipped data: the competence areas here, the role fields of fields/.
+# The shipped data, for the tests: the competence areas here, the role fields of fields/.
 set(CSF_STRATEGY_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE INTERNAL "")
 
 csf_add_plugin(NAME csf_strategy
@@ -24,9 +24,7 @@ csf_add_plugin(NAME csf_strategy
     src/role_negotiation_component.cpp
     src/path_sharing_component.cpp
   LINK csf_strategy_logic csf::fields)
-target_compile_definitions(csf_strategy PRIVATE
-  CSF_STRATEGY_DATA_DIR="${CSF_STRATEGY_DATA_DIR}"
-  CSF_FIELDS_DEFINITIONS_DIR="${CSF_FIELDS_DATA_DIR}/definitions")
+# Their default paths: csf::shipped_data_dir (the source tree's data, or the installed copy's).
 
 if(CSF_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -44,4 +44,33 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env CSF_PLUGIN_PATH=${build}/plugins
 if(NOT result EQUAL 0 OR NOT out MATCHES "\"GoToPose\"")
   message(FATAL_ERROR "installed csf did not list the example's GoToPose (exit ${result}):\n${out}")
 endif()
-message(STATUS "installed package builds and tests examples/hello_skill")
+
+# The installed csf and plugins read the installed copy of the shipped data (networks, role
+# fields, competence areas), not the source tree's, which may be gone.
+foreach(data networks/field_player.ebn networks/goalkeeper.ebn networks/common.ebn
+             fields/active.toml fields/strategic.toml fields/support.toml
+             strategy/competence_areas.toml)
+  if(NOT EXISTS ${prefix}/share/csf/${data})
+    message(FATAL_ERROR "share/csf/${data} is not installed")
+  endif()
+endforeach()
+execute_process(COMMAND ${prefix}/bin/csf plugins --format json
+                RESULT_VARIABLE result OUTPUT_VARIABLE out)
+foreach(default "${prefix}/share/csf/fields" "${prefix}/share/csf/strategy/competence_areas.toml")
+  string(FIND "${out}" "\"${default}\"" at)
+  if(NOT result EQUAL 0 OR at EQUAL -1)
+    message(FATAL_ERROR "the installed plugins' defaults do not name ${default} (exit ${result})")
+  endif()
+endforeach()
+run(${prefix}/bin/csf match --seconds 2 --quiet --log ${WORK_DIR}/installed_match.log)
+# Proof that the match read the installed network: broken, the installed copy stops it.
+file(WRITE ${prefix}/share/csf/networks/field_player.ebn "network broken {\n")
+execute_process(COMMAND ${prefix}/bin/csf match --seconds 2 --quiet
+                RESULT_VARIABLE result ERROR_VARIABLE err OUTPUT_VARIABLE out)
+string(FIND "${err}${out}" "${prefix}/share/csf/networks/field_player.ebn" at)
+if(result EQUAL 0 OR at EQUAL -1)
+  message(FATAL_ERROR "a broken installed network did not stop the installed csf match "
+                      "(exit ${result}):\n${err}${out}")
+endif()
+message(STATUS "installed package builds and tests examples/hello_skill, and plays a match from "
+               "its own data")

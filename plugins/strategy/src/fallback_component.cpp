@@ -7,6 +7,7 @@
 #include <csf/model/team_message.hpp>
 #include <csf/model/world_model.hpp>
 #include <csf/plugin.hpp>
+#include <csf/shipped_data.hpp>
 
 #include <chrono>
 #include <optional>
@@ -26,8 +27,10 @@ class CompetenceFallback final : public csf::Component {
         .summary("Detects missing global models and limits the player to its competence area")
         .parameter(P::real("timeout", 1.0, "s", "a global model older than this: fall back")
                        .range(0.05, 60.0))
-        .parameter(P::string("areas", CSF_STRATEGY_DATA_DIR "/competence_areas.toml",
-                             "competence areas file"))
+        .parameter(P::string(
+            "areas",
+            (csf::shipped_data_dir(csf::ShippedData::strategy) / "competence_areas.toml").string(),
+            "competence areas file"))
         .parameter(P::integer("player", 0, "own shirt number; 0: the world model's").range(0, 255))
         .requires_<csf::model::TeamInbox>()
         .requires_<csf::model::WorldModel>()

@@ -19,6 +19,7 @@
 #include <csf/model/world_model.hpp>
 #include <csf/parameter_binding.hpp>
 #include <csf/plugin.hpp>
+#include <csf/shipped_data.hpp>
 
 #include <filesystem>
 #include <map>
@@ -95,8 +96,9 @@ class RoleUtilities final : public csf::Component {
     csf::ComponentSpec spec("RoleUtilities", csf::ComponentKind::strategy);
     spec.summary("Preferred pose and eq. 16 utility of each role, from this player's view");
     bindings().declare(spec, Settings{});
-    spec.parameter(csf::ParameterSpec::string("fields", CSF_FIELDS_DEFINITIONS_DIR,
-                                              "directory of active/strategic/support.toml"));
+    spec.parameter(csf::ParameterSpec::string(
+        "fields", csf::shipped_data_dir(csf::ShippedData::role_fields).string(),
+        "directory of active/strategic/support.toml"));
     spec.parameter(csf::ParameterSpec::boolean(
         "watch", false, "read the field files again when they change (between cycles)"));
     return spec.requires_<csf::model::WorldModel>()
