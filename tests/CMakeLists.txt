@@ -152,8 +152,9 @@ target_compile_definitions(match_tests PRIVATE CSF_BUILD_PLUGIN_DIR="${CSF_BUILD
 add_dependencies(match_tests csf_all_plugins)
 gtest_discover_tests(match_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
 
-# csf report --plots on a hand-written log: no match is played, no plugin is needed.
-add_executable(report_plot_tests match/report_plots_test.cpp)
+# csf report --plots and the pooled report of several logs, on hand-written logs: no match is
+# played, no plugin is needed.
+add_executable(report_plot_tests match/report_plots_test.cpp match/report_series_test.cpp)
 target_link_libraries(report_plot_tests PRIVATE csf::match GTest::gtest_main csf_warnings)
 target_include_directories(report_plot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(report_plot_tests DISCOVERY_MODE PRE_TEST)

@@ -83,7 +83,7 @@ struct MatchCommandOptions {
 int match_command(const MatchCommandOptions& options);
 
 struct ReportOptions {
-  std::filesystem::path log;
+  std::vector<std::filesystem::path> logs;  // one: that match; several: the series, pooled
   OutputFormat format = OutputFormat::text;
   std::filesystem::path plots;  // --plots: write the pictures here; empty: none
   double trace_seconds = 60.0;  // --trace-seconds: window of one trace picture; 0: per half

@@ -152,9 +152,14 @@ int main(int argc, char** argv) {
   std::string report_format = "text";
   auto* report_cmd = app.add_subcommand(
       "report",
-      "Compute from a match log: score, roles (Table I), skills per role (Table II), ball "
-      "filter, localization error, real-time factor; with --plots, pictures of it");
-  report_cmd->add_option("LOG", report.log, "Match log (csf match --log)")->required();
+      "Compute from a match log, or several pooled: score, roles (Table I), skills per role "
+      "(Table II), ball filter, localization error, real-time factor, 10-second violations; "
+      "with --plots, pictures of one match");
+  report_cmd
+      ->add_option("LOG", report.logs,
+                   "Match log (csf match --log); several: one line per match, then the series "
+                   "pooled (scores and violations summed, Tables I and II over all matches)")
+      ->required();
   report_cmd->add_option("--format", report_format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();

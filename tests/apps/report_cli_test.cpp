@@ -114,4 +114,45 @@ TEST_F(ReportCli, TheSecondCsFreiburgTeamIsReportedUnderOpponent) {
   EXPECT_NE(r.out.find("opponent_players"), std::string::npos) << r.out;
 }
 
+// Several logs: one line per match, the series pooled; a log that cannot be read is named, left
+// out of the totals, and the status says so; --plots is for one match.
+TEST_F(ReportCli, SeveralLogsArePooledAndABadOneIsNamedAndLeftOut) {
+  synthetic_log::write(dir_ / "short.log", 10);
+  const std::string both = (dir_ / "match.log").string() + " " + (dir_ / "short.log").string();
+  auto r = run(fmt::format("report {}", both));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("match.log (seed 1): 1:0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("short.log (seed 1): 0:0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 matches, pooled"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("score 1:0"), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} --format json", both), false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("matches").size(), 2u);
+  EXPECT_NEAR(j.at("duration_s").get<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(j.at("roles").at("active").at("kept_mean_s").get<double>(), 1.5, 1e-9);
+  EXPECT_FALSE(j.contains("left_out"));
+
+  const std::string missing = (dir_ / "missing.log").string();
+  r = run(fmt::format("report {} {} --format json", both, missing), false);
+  EXPECT_EQ(r.status, 1) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("matches").size(), 2u);
+  ASSERT_EQ(j.at("left_out").size(), 1u);
+  EXPECT_EQ(j["left_out"][0].at("log").get<std::string>(), missing);
+  r = run(fmt::format("report {} {}", both, missing));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("cannot read the match log " + missing), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} {}", missing, (dir_ / "also_missing.log").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("none of the 2 logs could be reported"), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} --plots {}", both, (dir_ / "p").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--plots draws one match"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
+}
+
 }  // namespace

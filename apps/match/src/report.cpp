@@ -58,36 +58,35 @@ MatchLogData read_match_log(const std::filesystem::path& file) {
 
 namespace {
 
-// Table I, Table II and the localization error of the team whose player records are under
-// `key` in every cycle; `goalkeeper` is the shirt number that holds no field role.
-TeamFigures team_figures(const std::vector<json>& cycles, const char* key, int goalkeeper,
-                         double period) {
-  TeamFigures r;
+// The counts behind Table I, Table II and the localization error of the team whose player
+// records are under `key` in every cycle; `goalkeeper` is the shirt number that holds no field
+// role.
+TeamTally team_tally(const std::vector<json>& cycles, const char* key, int goalkeeper) {
+  TeamTally r;
+  for (const char* role : {"active", "strategic", "support"}) r.roles[role];
   // Per field player: its role in the previous cycle and since when it held it.
   struct Holding {
     std::string role;
     int cycles = 0;
   };
   std::map<int, Holding> holding;
-  std::map<std::string, std::vector<int>> kept;  // role → lengths (cycles) of holdings
-  std::map<std::string, int> duplicated;         // role → cycles held by two or more
-  std::map<std::string, std::map<std::string, int>> module_cycles;
-  std::map<std::string, int> role_cycles;
-  double error_sum = 0.0, heading_sum = 0.0;
-  long error_n = 0;
+  const auto end_holding = [&](const Holding& h) {
+    TeamTally::Role& f = r.roles[h.role];
+    ++f.holdings;
+    f.held_cycles += h.cycles;
+  };
   for (const json& c : cycles) {
     std::map<std::string, int> holders;
     for (const json& p : c.at(key)) {
       const int number = p.at("number").get<int>();
       const std::string role = p.at("role").get<std::string>();
       const std::string module = p.at("module").get<std::string>();
-      ++role_cycles[role];
-      ++module_cycles[role][module.empty() ? "(none)" : module];
+      ++r.module_cycles[role][module.empty() ? "(none)" : module];
       if (number != goalkeeper) {
         ++holders[role];
         Holding& h = holding[number];
         if (h.cycles > 0 && h.role != role) {
-          kept[h.role].push_back(h.cycles);
+          end_holding(h);
           ++r.roles[h.role].changes;
           ++r.roles[role].changes;
           h.cycles = 0;
@@ -98,39 +97,19 @@ TeamFigures team_figures(const std::vector<json>& cycles, const char* key, int g
       if (p.at("localized").get<bool>()) {
         const auto& t = p.at("truth");
         const auto& b = p.at("pose");
-        error_sum += std::hypot(t.at(0).get<double>() - b.at(0).get<double>(),
-                                t.at(1).get<double>() - b.at(1).get<double>());
-        heading_sum +=
+        r.error_sum_m += std::hypot(t.at(0).get<double>() - b.at(0).get<double>(),
+                                    t.at(1).get<double>() - b.at(1).get<double>());
+        r.error_sum_rad +=
             std::abs(model::normalize_angle(t.at(2).get<double>() - b.at(2).get<double>()));
-        ++error_n;
+        ++r.localized_records;
       }
     }
     for (const auto& [role, n] : holders) {
-      if (n > 1) ++duplicated[role];
+      if (n > 1) ++r.roles[role].duplicated_cycles;
     }
   }
   for (const auto& [number, h] : holding) {
-    if (h.cycles > 0) kept[h.role].push_back(h.cycles);
-  }
-  for (const char* role : {"active", "strategic", "support"}) {
-    RoleFigures& f = r.roles[role];
-    const auto& lengths = kept[role];
-    if (!lengths.empty()) {
-      double sum = 0.0;
-      for (int n : lengths) sum += n;
-      f.kept_mean_s = sum / static_cast<double>(lengths.size()) * period;
-    }
-    f.not_unique_per_change_s =
-        f.changes > 0 ? duplicated[role] * period / static_cast<double>(f.changes) : 0.0;
-  }
-  for (const auto& [role, modules] : module_cycles) {
-    for (const auto& [module, n] : modules) {
-      r.skills[role][module] = 100.0 * n / std::max(1, role_cycles[role]);
-    }
-  }
-  if (error_n > 0) {
-    r.mean_error_m = error_sum / static_cast<double>(error_n);
-    r.mean_error_deg = heading_sum / static_cast<double>(error_n) * 180.0 / std::numbers::pi;
+    if (h.cycles > 0) end_holding(h);
   }
   return r;
 }
@@ -205,7 +184,62 @@ std::string opponent_description(const json& header) {
                      number(*rushers, "camera_range"), speed);
 }
 
+void set_own_figures(Report& r, TeamFigures own) {
+  r.roles = std::move(own.roles);
+  r.skills = std::move(own.skills);
+  r.mean_error_m = own.mean_error_m;
+  r.mean_error_deg = own.mean_error_deg;
+  r.tally = std::move(own.tally);
+}
+
 }  // namespace
+
+void TeamTally::add(const TeamTally& other) {
+  for (const auto& [role, o] : other.roles) {
+    Role& f = roles[role];
+    f.holdings += o.holdings;
+    f.held_cycles += o.held_cycles;
+    f.duplicated_cycles += o.duplicated_cycles;
+    f.changes += o.changes;
+  }
+  for (const auto& [role, modules] : other.module_cycles) {
+    for (const auto& [module, n] : modules) module_cycles[role][module] += n;
+  }
+  error_sum_m += other.error_sum_m;
+  error_sum_rad += other.error_sum_rad;
+  localized_records += other.localized_records;
+}
+
+TeamFigures figures_of(const TeamTally& tally, double period_s) {
+  TeamFigures r;
+  r.tally = tally;
+  for (const auto& [role, t] : tally.roles) {
+    RoleFigures& f = r.roles[role];
+    f.changes = static_cast<int>(t.changes);
+    if (t.holdings > 0) {
+      f.kept_mean_s =
+          static_cast<double>(t.held_cycles) / static_cast<double>(t.holdings) * period_s;
+    }
+    if (t.changes > 0) {
+      f.not_unique_per_change_s =
+          static_cast<double>(t.duplicated_cycles) * period_s / static_cast<double>(t.changes);
+    }
+  }
+  for (const auto& [role, modules] : tally.module_cycles) {
+    std::int64_t in_role = 0;
+    for (const auto& [module, n] : modules) in_role += n;
+    for (const auto& [module, n] : modules) {
+      r.skills[role][module] =
+          100.0 * static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(1, in_role));
+    }
+  }
+  if (tally.localized_records > 0) {
+    const auto n = static_cast<double>(tally.localized_records);
+    r.mean_error_m = tally.error_sum_m / n;
+    r.mean_error_deg = tally.error_sum_rad / n * 180.0 / std::numbers::pi;
+  }
+  return r;
+}
 
 Report compute_report(const MatchLogData& log) {
   Report r;
@@ -214,13 +248,13 @@ Report compute_report(const MatchLogData& log) {
   const double period = log.header.value("period_s", 0.1);
   // Both CS Freiburg teams give their goalkeeper shirt 1 (docs/match.md).
   const int goalkeeper = log.header.value("goalkeeper", 1);
-  TeamFigures own = team_figures(log.cycles, "players", goalkeeper, period);
-  r.roles = std::move(own.roles);
-  r.skills = std::move(own.skills);
-  r.mean_error_m = own.mean_error_m;
-  r.mean_error_deg = own.mean_error_deg;
+  r.period_s = period;
+  if (const auto it = log.header.find("seed"); it != log.header.end() && it->is_number_integer()) {
+    r.seed = it->get<std::int64_t>();
+  }
+  set_own_figures(r, figures_of(team_tally(log.cycles, "players", goalkeeper), period));
   if (has_opponent_players(log.cycles)) {
-    r.opponent = team_figures(log.cycles, "opponent_players", goalkeeper, period);
+    r.opponent = figures_of(team_tally(log.cycles, "opponent_players", goalkeeper), period);
   }
   for (const json& c : log.cycles) {
     for (const json& e : c.at("events")) {
@@ -303,6 +337,87 @@ std::string to_text(const Report& r) {
     out += "\n" + localization_text(r.opponent->mean_error_m, r.opponent->mean_error_deg);
   }
   return out;
+}
+
+Report combine_reports(const std::vector<Report>& reports) {
+  if (reports.empty()) throw Error(ErrorCode::config_invalid, "no match reports to combine");
+  Report total;
+  total.period_s = reports.front().period_s;
+  total.against = reports.front().against;
+  std::optional<TeamTally> second;
+  for (const Report& r : reports) {
+    if (std::abs(r.period_s - total.period_s) > 1e-9) {
+      throw Error(ErrorCode::config_invalid,
+                  fmt::format("the logs have different cycle periods ({} s and {} s): their "
+                              "tables cannot be pooled",
+                              total.period_s, r.period_s));
+    }
+    if (r.against != total.against) total.against = "various opponents";
+    total.own += r.own;
+    total.opp += r.opp;
+    total.ball_observations += r.ball_observations;
+    total.ball_rejected += r.ball_rejected;
+    total.duration_s += r.duration_s;
+    total.wall_s += r.wall_s;
+    total.failures += r.failures;
+    total.own_penalty_violations += r.own_penalty_violations;
+    total.opponent_penalty_violations += r.opponent_penalty_violations;
+    total.truncated = total.truncated || r.truncated;
+    total.tally.add(r.tally);
+    if (r.opponent) {
+      if (!second) second.emplace();
+      second->add(r.opponent->tally);
+    }
+  }
+  set_own_figures(total, figures_of(total.tally, total.period_s));
+  if (second) total.opponent = figures_of(*second, total.period_s);
+  total.realtime_factor = total.wall_s > 0.0 ? total.duration_s / total.wall_s : 0.0;
+  return total;
+}
+
+json series_json(const std::vector<SeriesMatch>& matches, const Report& total,
+                 const std::vector<SeriesProblem>& left_out) {
+  json out = to_json(total);
+  out["matches"] = json::array();
+  for (const SeriesMatch& m : matches) {
+    const Report& r = m.report;
+    out["matches"].push_back({{"log", m.log.string()},
+                              {"seed", r.seed ? json(*r.seed) : json(nullptr)},
+                              {"score", {{"own", r.own}, {"opp", r.opp}}},
+                              {"own_penalty_area_violations", r.own_penalty_violations},
+                              {"opponent_penalty_area_violations", r.opponent_penalty_violations},
+                              {"failures", r.failures},
+                              {"duration_s", r.duration_s},
+                              {"realtime_factor", r.realtime_factor},
+                              {"truncated", r.truncated}});
+  }
+  if (!left_out.empty()) {
+    out["left_out"] = json::array();
+    for (const SeriesProblem& p : left_out) {
+      out["left_out"].push_back({{"log", p.log.string()}, {"error", p.error}});
+    }
+  }
+  return out;
+}
+
+std::string series_text(const std::vector<SeriesMatch>& matches, const Report& total,
+                        const std::vector<SeriesProblem>& left_out) {
+  std::string out;
+  for (const SeriesMatch& m : matches) {
+    const Report& r = m.report;
+    out += fmt::format(
+        "{}{}: {}:{}, 10-second violations {} (CS Freiburg) {} (opponent), {} "
+        "failures, {:.1f}× real time{}\n",
+        m.log.string(), r.seed ? fmt::format(" (seed {})", *r.seed) : "", r.own, r.opp,
+        r.own_penalty_violations, r.opponent_penalty_violations, r.failures, r.realtime_factor,
+        r.truncated ? ", log cut off" : "");
+  }
+  for (const SeriesProblem& p : left_out) {
+    out += fmt::format("{}: left out: {}\n", p.log.string(), p.error);
+  }
+  out += fmt::format("\n{} matches{}, pooled:\n", matches.size(),
+                     left_out.empty() ? "" : fmt::format(" ({} logs left out)", left_out.size()));
+  return out + to_text(total);
 }
 
 }  // namespace csf::match

@@ -35,13 +35,36 @@ struct RoleFigures {
   int changes = 0;
 };
 
+/// The counts a team's Table I, Table II and localization error are computed from. Reports keep
+/// them so that several matches pool exactly (combine_reports): the mean over every holding of
+/// every match, not the mean of the matches' means.
+struct TeamTally {
+  struct Role {
+    std::int64_t holdings = 0;           // uninterrupted holdings by one player
+    std::int64_t held_cycles = 0;        // their cycles, summed
+    std::int64_t duplicated_cycles = 0;  // cycles in which two or more held it
+    std::int64_t changes = 0;            // changes into or out of it
+  };
+  std::map<std::string, Role> roles;  // active, strategic, support
+  // Per role (field roles and goalkeeper): module → cycles it ran in that role.
+  std::map<std::string, std::map<std::string, std::int64_t>> module_cycles;
+  double error_sum_m = 0.0, error_sum_rad = 0.0;  // over the records that say localized
+  std::int64_t localized_records = 0;
+
+  void add(const TeamTally& other);
+};
+
 /// One CS Freiburg team's Table I, Table II and localization error.
 struct TeamFigures {
   std::map<std::string, RoleFigures> roles;  // active, strategic, support
   // Per role (field roles and goalkeeper): module → percent of the cycles in that role.
   std::map<std::string, std::map<std::string, double>> skills;
   double mean_error_m = 0.0, mean_error_deg = 0.0;  // over the records that say localized
+  TeamTally tally;                                  // what the figures above come from
 };
+
+/// The figures of a tally; `period_s` is the cycle period.
+TeamFigures figures_of(const TeamTally& tally, double period_s);
 
 struct Report {
   int own = 0, opp = 0;
@@ -63,6 +86,9 @@ struct Report {
   // The second CS Freiburg team's figures, if the log has players of it (opponent "freiburg");
   // the own team's stay in the fields above.
   std::optional<TeamFigures> opponent;
+  TeamTally tally;                   // the own team's counts behind roles, skills, mean_error
+  double period_s = 0.1;             // the cycle period of the log
+  std::optional<std::int64_t> seed;  // from the log header
 };
 
 /// Throws nlohmann::json::exception if a cycle lacks a key it needs (`opponent_players` too, in
@@ -70,5 +96,31 @@ struct Report {
 Report compute_report(const MatchLogData& log);
 nlohmann::json to_json(const Report& report);
 std::string to_text(const Report& report);
+
+/// Several matches as one (csf report LOG LOG ...): scores, violations, failures, observations
+/// and times summed; Table I, Table II and the localization error pooled from the tallies; the
+/// real-time factor of all simulated over all wall seconds; `against` the common opponent or
+/// "various opponents"; the second team's figures pooled over the matches that have them.
+/// Throws csf::Error(config_invalid) for no reports or logs of different cycle periods.
+Report combine_reports(const std::vector<Report>& reports);
+
+/// One match of a series and the log it came from.
+struct SeriesMatch {
+  std::filesystem::path log;
+  Report report;
+};
+/// A log that could not be reported, and why.
+struct SeriesProblem {
+  std::filesystem::path log;
+  std::string error;
+};
+/// The series report: `total` (combine_reports of the matches) under the single report's keys,
+/// plus "matches" (per log: log, seed, score, violations, failures, real-time factor, truncated)
+/// and, if any, "left_out" (log, error).
+nlohmann::json series_json(const std::vector<SeriesMatch>& matches, const Report& total,
+                           const std::vector<SeriesProblem>& left_out);
+/// The same as text: one line per match, then the pooled report.
+std::string series_text(const std::vector<SeriesMatch>& matches, const Report& total,
+                        const std::vector<SeriesProblem>& left_out);
 
 }  // namespace csf::match
