@@ -16,6 +16,7 @@ add_executable(csf
   src/fuse_pictures.cpp
   src/field_command.cpp
   src/match_command.cpp
+  src/match_series.cpp
   src/report_command.cpp)
 target_link_libraries(csf PRIVATE csf::match csf::kernel csf::dsl csf::sim csf::perception csf::fields CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt csf_warnings)
 # `csf match` and `csf field render` read the shipped networks and field definitions

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace csf::app {
@@ -81,6 +82,20 @@ struct MatchCommandOptions {
   bool quiet = false;
 };
 int match_command(const MatchCommandOptions& options);
+
+/// csf match --seeds: the seeds, how many matches run at once, where their logs go.
+struct MatchSeriesOptions {
+  std::vector<std::uint64_t> seeds;
+  int jobs = 1;
+  std::filesystem::path log_dir;
+};
+/// "1-10", "3", "1-5,8,20-22" as seeds in that order; nullopt with `error` set if malformed.
+std::optional<std::vector<std::uint64_t>> parse_seed_list(std::string_view text,
+                                                          std::string& error);
+/// Plays each seed as `csf match --seed N --log DIR/seed-N.log` (the other options as given), up
+/// to `jobs` at once, each in its own process, then prints the series report of their logs.
+/// Exit 0 all played, 1 a match failed (named, left out of the totals), 2 no log directory.
+int match_series_command(const MatchCommandOptions& options, const MatchSeriesOptions& series);
 
 struct ReportOptions {
   std::vector<std::filesystem::path> logs;  // one: that match; several: the series, pooled

@@ -147,6 +147,26 @@ int main(int argc, char** argv) {
                       "Reload changed network and role-field files between cycles (a broken "
                       "file is reported and the old version keeps running)");
   match_cmd->add_flag("-q,--quiet", match.quiet, "No progress on stderr");
+  std::string match_seeds;
+  csf::app::MatchSeriesOptions match_series;
+  match_series.log_dir = "match-logs";
+  auto* match_seeds_opt = match_cmd->add_option(
+      "--seeds", match_seeds,
+      "Play a series, one match per seed (\"1-10\", \"1,4,9\", \"1-5,8\"), each in its own "
+      "process, logs in --log-dir, then print the series report (csf report LOG...)");
+  auto* match_jobs_opt =
+      match_cmd
+          ->add_option("--jobs", match_series.jobs, "With --seeds: matches at once (default 1)")
+          ->check(CLI::Range(1, 256));
+  auto* match_log_dir_opt =
+      match_cmd
+          ->add_option("--log-dir", match_series.log_dir,
+                       "With --seeds: directory for seed-N.log and seed-N.out (created if "
+                       "missing)")
+          ->capture_default_str();
+  match_seeds_opt->excludes(match_seed_opt);
+  match_jobs_opt->needs(match_seeds_opt);
+  match_log_dir_opt->needs(match_seeds_opt);
 
   csf::app::ReportOptions report;
   std::string report_format = "text";
@@ -320,6 +340,22 @@ int main(int argc, char** argv) {
     if (*match_opponent_opt) match.opponent = match_opponent;
     if (*match_field_opt) match.field = match_field;
     if (*match_plan_iterations_opt) match.plan_iterations = match_plan_iterations;
+    if (*match_seeds_opt) {
+      std::string error;
+      const auto seeds = csf::app::parse_seed_list(match_seeds, error);
+      if (!seeds) {
+        fmt::print(stderr, "csf match: --seeds: {}\n", error);
+        return 2;
+      }
+      if (!match.log.empty() || match.realtime || match.watch) {
+        fmt::print(stderr,
+                   "csf match: --seeds plays a series: its logs go to --log-dir, and --log, "
+                   "--realtime and --watch are for one match\n");
+        return 2;
+      }
+      match_series.seeds = *seeds;
+      return csf::app::match_series_command(match, match_series);
+    }
     return csf::app::match_command(match);
   }
   if (report_cmd->parsed()) {

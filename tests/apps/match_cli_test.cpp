@@ -111,4 +111,57 @@ TEST(MatchCli, BadOptionsAndFilesAreClearErrors) {
   EXPECT_NE(r.out.find("--plan-iterations"), std::string::npos) << r.out;
 }
 
+// csf match --seeds: each seed in its own process, the same match as `csf match --seed N` alone,
+// then the series report; a match that fails is named and left out, the others still count.
+TEST(MatchCli, PlaysASeriesOfSeedsInParallelAndReportsItPooled) {
+  const fs::path dir = fs::temp_directory_path() / "csf_match_cli_series";
+  fs::remove_all(dir);
+  const std::string common = fmt::format(
+      "--seconds 2 --halves 1 --plan-iterations 200 --plugins {}", CSF_BUILD_PLUGIN_DIR);
+  auto r = run(fmt::format("match --seeds 1-2 --jobs 2 --log-dir {} {}", dir.string(), common));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("seed 1 played"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("seed-2.log (seed 2): "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 matches, pooled"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Table I"), std::string::npos) << r.out;
+  // Seed 2 of the series is the match `csf match --seed 2` plays alone with the same options.
+  const fs::path alone = dir / "alone.log";
+  r = run(fmt::format("match --seed 2 --quiet --log {} {}", alone.string(), common));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto report = [](const fs::path& log) {
+    auto j =
+        nlohmann::json::parse(run(fmt::format("report {} --format json", log.string()), false).out);
+    return nlohmann::json{
+        {"score", j.at("score")}, {"roles", j.at("roles")}, {"skills", j.at("skills")}};
+  };
+  EXPECT_EQ(report(dir / "seed-2.log"), report(alone));
+
+  // A match that cannot write its log fails; the other is still played and reported.
+  fs::remove_all(dir);
+  fs::create_directories(dir / "seed-3.log");  // a directory where the log should go
+  r = run(fmt::format("match --seeds 3,4 --log-dir {} {}", dir.string(), common));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("seed 3: the match failed (exit"), std::string::npos) << r.out;
+  EXPECT_NE((r.out.find((dir / "seed-3.out").string())), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("seed-4.log (seed 4): "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 matches (1 logs left out), pooled"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
+TEST(MatchCli, ASeriesRefusesBadSeedListsAndOptionsForOneMatch) {
+  for (const char* list : {"5-1", "x", "1,,2", "3-", ""}) {
+    const auto r = run(fmt::format("match --seeds '{}'", list));
+    EXPECT_EQ(r.status, 2) << list << ": " << r.out;
+    EXPECT_NE(r.out.find("--seeds"), std::string::npos) << list << ": " << r.out;
+  }
+  auto r = run("match --seeds 1-2 --log /tmp/x.log");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--log-dir"), std::string::npos) << r.out;
+  r = run("match --seeds 1-2 --seed 3");
+  EXPECT_NE(r.status, 0) << r.out;
+  r = run("match --jobs 2");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--seeds"), std::string::npos) << r.out;
+}
+
 }  // namespace
