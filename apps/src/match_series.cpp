@@ -84,6 +84,10 @@ std::string exit_text(int status) {
 std::optional<std::vector<std::uint64_t>> parse_seed_list(std::string_view text,
                                                           std::string& error) {
   std::vector<std::uint64_t> seeds;
+  if (!text.empty() && text.back() == ',') {
+    error = fmt::format("'{}' ends with a comma: a seed or a range must follow it", text);
+    return std::nullopt;
+  }
   while (!text.empty()) {
     const auto comma = text.find(',');
     const std::string_view part = text.substr(0, comma);
