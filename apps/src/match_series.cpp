@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -107,7 +108,14 @@ std::optional<std::vector<std::uint64_t>> parse_seed_list(std::string_view text,
           part);
       return std::nullopt;
     }
-    for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
+    for (std::uint64_t s = first; s <= last; ++s) {
+      // Two matches of one seed would write the same log at once.
+      if (std::find(seeds.begin(), seeds.end(), s) != seeds.end()) {
+        error = fmt::format("seed {} is listed twice", s);
+        return std::nullopt;
+      }
+      seeds.push_back(s);
+    }
   }
   if (seeds.empty()) {
     error = "no seeds given";
@@ -157,7 +165,10 @@ int match_series_command(const MatchCommandOptions& options, const MatchSeriesOp
     if (running.empty()) continue;
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) break;  // no children left (should not happen while `running` is not empty)
+    if (pid < 0) {
+      if (errno == EINTR) continue;  // a signal came in: keep waiting for the matches
+      break;  // no children left (cannot happen while `running` is not empty)
+    }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const std::uint64_t seed = it->second;

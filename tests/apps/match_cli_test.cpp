@@ -149,7 +149,7 @@ TEST(MatchCli, PlaysASeriesOfSeedsInParallelAndReportsItPooled) {
 }
 
 TEST(MatchCli, ASeriesRefusesBadSeedListsAndOptionsForOneMatch) {
-  for (const char* list : {"5-1", "x", "1,,2", "3-", "", "1,", ",2"}) {
+  for (const char* list : {"5-1", "x", "1,,2", "3-", "", "1,", ",2", "1-3,2"}) {
     const auto r = run(fmt::format("match --seeds '{}'", list));
     EXPECT_EQ(r.status, 2) << list << ": " << r.out;
     EXPECT_NE(r.out.find("--seeds"), std::string::npos) << list << ": " << r.out;
