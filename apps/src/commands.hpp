@@ -99,6 +99,7 @@ int match_series_command(const MatchCommandOptions& options, const MatchSeriesOp
 
 struct ReportOptions {
   std::vector<std::filesystem::path> logs;  // one: that match; several: the series, pooled
+  std::filesystem::path baseline;  // --baseline: a directory of logs to compare with, by seed
   OutputFormat format = OutputFormat::text;
   std::filesystem::path plots;  // --plots: write the pictures here; empty: none
   double trace_seconds = 60.0;  // --trace-seconds: window of one trace picture; 0: per half

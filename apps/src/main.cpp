@@ -180,6 +180,10 @@ int main(int argc, char** argv) {
                    "Match log (csf match --log); several: one line per match, then the series "
                    "pooled (scores and violations summed, Tables I and II over all matches)")
       ->required();
+  report_cmd->add_option(
+      "--baseline", report.baseline,
+      "Directory of logs (*.log, e.g. csf match --seeds ... --log-dir) to compare the LOGs with: "
+      "matches paired by seed, the change in goal difference per match with its standard error");
   report_cmd->add_option("--format", report_format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();

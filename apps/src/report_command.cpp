@@ -1,8 +1,10 @@
 // csf report LOG... [--plots DIR] and csf log dump LOG (docs/match.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include <csf/error.hpp>
@@ -54,18 +56,53 @@ int one_match(const ReportOptions& options) {
 
 // Several logs: every readable one is reported and pooled; one that is not is named with its
 // error, left out of the totals, and makes the exit status 1 (2 if none could be read).
-int series(const ReportOptions& options) {
+struct Reported {
   std::vector<match::SeriesMatch> matches;
   std::vector<match::SeriesProblem> left_out;
-  bool unreadable = false;
-  for (const auto& file : options.logs) {
+  bool unreadable = false;  // a log could not be read at all (not just reported)
+};
+
+Reported report_all(const std::vector<std::filesystem::path>& files) {
+  Reported r;
+  for (const auto& file : files) {
     try {
-      matches.push_back({file, report_of(file, match::read_match_log(file))});
+      r.matches.push_back({file, report_of(file, match::read_match_log(file))});
     } catch (const Error& e) {
       fmt::print(stderr, "csf report: {}\n", e.what());
-      left_out.push_back({file, e.what()});
-      unreadable = unreadable || e.code() == ErrorCode::io;
+      r.left_out.push_back({file, e.what()});
+      r.unreadable = r.unreadable || e.code() == ErrorCode::io;
     }
+  }
+  return r;
+}
+
+// The *.log files of a directory, in name order. Throws csf::Error(io) if it is not one.
+std::vector<std::filesystem::path> logs_in(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw Error(ErrorCode::io, fmt::format("--baseline {}: not a directory", dir.string()));
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".log") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    throw Error(ErrorCode::io, fmt::format("--baseline {}: no *.log files in it", dir.string()));
+  }
+  return files;
+}
+
+int series(const ReportOptions& options) {
+  // The baseline first: a wrong directory is refused before anything is printed.
+  std::optional<Reported> baseline;
+  if (!options.baseline.empty()) baseline = report_all(logs_in(options.baseline));
+  Reported reported = report_all(options.logs);
+  const auto& matches = reported.matches;
+  auto& left_out = reported.left_out;
+  const bool unreadable = reported.unreadable;
+  if (baseline) {
+    for (const auto& p : baseline->left_out) left_out.push_back({p.log, "baseline: " + p.error});
   }
   if (matches.empty()) {
     fmt::print(stderr, "csf report: none of the {} logs could be reported\n", options.logs.size());
@@ -76,10 +113,18 @@ int series(const ReportOptions& options) {
     for (const auto& m : matches) reports.push_back(m.report);
     return reports;
   }());
+  std::optional<match::PairedComparison> comparison;
+  if (baseline) comparison = match::compare_series(matches, baseline->matches);
   if (options.format == OutputFormat::json) {
-    fmt::print("{}\n", match::series_json(matches, total, left_out).dump(2));
+    nlohmann::json j = match::series_json(matches, total, left_out);
+    if (comparison) {
+      j["baseline"] = match::to_json(*comparison);
+      j["baseline"]["dir"] = options.baseline.string();
+    }
+    fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("{}", match::series_text(matches, total, left_out));
+    if (comparison) fmt::print("{}", match::to_text(*comparison, options.baseline.string()));
   }
   return left_out.empty() ? 0 : 1;
 }
@@ -93,7 +138,14 @@ int report_command(const ReportOptions& options) {
                  options.logs.size());
       return 2;
     }
-    return options.logs.size() == 1 ? one_match(options) : series(options);
+    if (!options.baseline.empty() && !options.plots.empty()) {
+      fmt::print(stderr,
+                 "csf report: --plots draws one match and --baseline compares series: "
+                 "give one of them\n");
+      return 2;
+    }
+    return options.logs.size() == 1 && options.baseline.empty() ? one_match(options)
+                                                                : series(options);
   } catch (const Error& e) {
     fmt::print(stderr, "csf report: {}\n", e.what());
     return e.code() == ErrorCode::io ? 2 : 1;

@@ -155,4 +155,54 @@ TEST_F(ReportCli, SeveralLogsArePooledAndABadOneIsNamedAndLeftOut) {
   EXPECT_FALSE(fs::exists(dir_ / "p"));
 }
 
+// --baseline DIR: the LOGs against the logs of a directory, paired by the seed in the headers.
+TEST_F(ReportCli, ASeriesIsComparedWithABaselineDirectoryBySeed) {
+  // This series: seed 1 wins 1:0 (30 cycles), seed 2 draws (10 cycles). The baseline: seeds 1,
+  // 2 and 3 all 0:0. Changes +1 and 0: +0.50 ± 0.50; seed 3 has no partner.
+  const auto write = [&](const fs::path& file, std::int64_t seed, int cycles) {
+    fs::create_directories(file.parent_path());
+    std::ofstream out(file);
+    auto h = synthetic_log::header();
+    h["seed"] = seed;
+    out << h.dump() << '\n';
+    for (int i = 0; i < cycles; ++i) out << synthetic_log::cycle(i).dump() << '\n';
+  };
+  write(dir_ / "a" / "seed-1.log", 1, 30);
+  write(dir_ / "a" / "seed-2.log", 2, 10);
+  for (int seed = 1; seed <= 3; ++seed)
+    write(dir_ / "b" / fmt::format("seed-{}.log", seed), seed, 10);
+  std::ofstream(dir_ / "b" / "notes.txt") << "not a log\n";  // not *.log: not read
+  const std::string logs =
+      (dir_ / "a" / "seed-1.log").string() + " " + (dir_ / "a" / "seed-2.log").string();
+  auto r = run(fmt::format("report {} --baseline {}", logs, (dir_ / "b").string()));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 matches paired by seed, 1 logs without a partner"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("change +0.50 ± 0.50"), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} --baseline {} --format json", logs, (dir_ / "b").string()), false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("baseline").at("paired").get<int>(), 2);
+  EXPECT_NEAR(j.at("baseline").at("delta_per_match").get<double>(), 0.5, 1e-12);
+  EXPECT_EQ(j.at("baseline").at("unpaired")[0].get<std::string>(),
+            (dir_ / "b" / "seed-3.log").string());
+  // One LOG against a baseline is a comparison too.
+  r = run(fmt::format("report {} --baseline {}", (dir_ / "a" / "seed-1.log").string(),
+                      (dir_ / "b").string()));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("change +1.00 ± 0.00"), std::string::npos) << r.out;
+
+  r = run(fmt::format("report {} --baseline {}", logs, (dir_ / "nothing").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("not a directory"), std::string::npos) << r.out;
+  fs::create_directories(dir_ / "empty");
+  r = run(fmt::format("report {} --baseline {}", logs, (dir_ / "empty").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("no *.log files"), std::string::npos) << r.out;
+  r = run(fmt::format("report {} --baseline {} --plots {}", logs, (dir_ / "b").string(),
+                      (dir_ / "p").string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+}
+
 }  // namespace

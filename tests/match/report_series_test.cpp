@@ -1,7 +1,9 @@
 // Several matches as one report (csf report LOG LOG ...): sums, and Tables I and II pooled over
 // every holding and every cycle of every match, not averaged over the matches' own means.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csf/error.hpp>
 #include <csf/match/report.hpp>
 #include <filesystem>
@@ -112,6 +114,45 @@ TEST_F(ReportSeries, TheJsonListsEveryMatchAndWhatWasLeftOut) {
   EXPECT_NE(text.find("c.log: left out: cannot read"), std::string::npos) << text;
   EXPECT_NE(text.find("2 matches (1 logs left out), pooled"), std::string::npos) << text;
   EXPECT_NE(text.find("Table I"), std::string::npos) << text;
+}
+
+// An A/B test on the same seeds: the paired differences in goal difference, their mean and its
+// standard error; matches whose seed is in one series only are named, not paired.
+TEST(PairedComparison, PairsBySeedAndGivesTheMeanChangeWithItsStandardError) {
+  const auto match = [](std::int64_t seed, int own, int opp, int violations) {
+    Report r;
+    r.seed = seed;
+    r.own = own;
+    r.opp = opp;
+    r.own_penalty_violations = violations;
+    return csf::match::SeriesMatch{fmt::format("seed-{}.log", seed), r};
+  };
+  // Changes per seed: (3−1)−(1−1) = +2, (2−2)−(0−1) = +1, (0−3)−(1−1) = −3: mean 0, sample
+  // sd √((4 + 1 + 9) / 2) = √7, standard error √7 / √3.
+  const std::vector<csf::match::SeriesMatch> a{match(1, 3, 1, 2), match(2, 2, 2, 0),
+                                               match(3, 0, 3, 1), match(9, 5, 0, 0)};
+  const std::vector<csf::match::SeriesMatch> b{match(3, 1, 1, 4), match(1, 1, 1, 1),
+                                               match(2, 0, 1, 0), match(4, 0, 0, 0)};
+  const auto c = csf::match::compare_series(a, b);
+  EXPECT_EQ(c.paired, 3);
+  EXPECT_NEAR(c.goal_difference, (2.0 + 0.0 - 3.0) / 3.0, 1e-12);
+  EXPECT_NEAR(c.baseline_goal_difference, (0.0 - 1.0 + 0.0) / 3.0, 1e-12);
+  EXPECT_NEAR(c.delta, 0.0, 1e-12);
+  EXPECT_NEAR(c.standard_error, std::sqrt(7.0) / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(c.violations, 3);
+  EXPECT_EQ(c.baseline_violations, 5);
+  ASSERT_EQ(c.unpaired.size(), 2u);  // seed 9 here, seed 4 there
+  EXPECT_EQ(c.unpaired[0], fs::path("seed-9.log"));
+  EXPECT_EQ(c.unpaired[1], fs::path("seed-4.log"));
+  const std::string text = csf::match::to_text(c, "B");
+  EXPECT_NE(text.find("3 matches paired by seed, 2 logs without a partner"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("change +0.00 ± 1.53"), std::string::npos) << text;
+  // One pair: no standard error; no common seed: nothing to compare, said so.
+  EXPECT_DOUBLE_EQ(csf::match::compare_series({a[0]}, {b[1]}).standard_error, 0.0);
+  const auto none = csf::match::compare_series({a[3]}, {b[3]});
+  EXPECT_EQ(none.paired, 0);
+  EXPECT_NE(csf::match::to_text(none, "B").find("no seed is in both series"), std::string::npos);
 }
 
 }  // namespace

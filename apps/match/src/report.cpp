@@ -420,4 +420,75 @@ std::string series_text(const std::vector<SeriesMatch>& matches, const Report& t
   return out + to_text(total);
 }
 
+PairedComparison compare_series(const std::vector<SeriesMatch>& series,
+                                const std::vector<SeriesMatch>& baseline) {
+  PairedComparison c;
+  std::vector<bool> used(baseline.size(), false);
+  std::vector<double> deltas;
+  for (const SeriesMatch& m : series) {
+    std::size_t partner = baseline.size();
+    for (std::size_t k = 0; k < baseline.size() && m.report.seed; ++k) {
+      if (!used[k] && baseline[k].report.seed == m.report.seed) {
+        partner = k;
+        break;
+      }
+    }
+    if (partner == baseline.size()) {
+      c.unpaired.push_back(m.log);
+      continue;
+    }
+    used[partner] = true;
+    const Report& a = m.report;
+    const Report& b = baseline[partner].report;
+    c.goal_difference += a.own - a.opp;
+    c.baseline_goal_difference += b.own - b.opp;
+    c.violations += a.own_penalty_violations;
+    c.baseline_violations += b.own_penalty_violations;
+    deltas.push_back(static_cast<double>((a.own - a.opp) - (b.own - b.opp)));
+  }
+  for (std::size_t k = 0; k < baseline.size(); ++k) {
+    if (!used[k]) c.unpaired.push_back(baseline[k].log);
+  }
+  c.paired = static_cast<int>(deltas.size());
+  if (c.paired == 0) return c;
+  const double n = static_cast<double>(c.paired);
+  c.goal_difference /= n;
+  c.baseline_goal_difference /= n;
+  for (const double d : deltas) c.delta += d / n;
+  if (c.paired > 1) {
+    double squares = 0.0;
+    for (const double d : deltas) squares += (d - c.delta) * (d - c.delta);
+    c.standard_error = std::sqrt(squares / (n - 1.0)) / std::sqrt(n);
+  }
+  return c;
+}
+
+json to_json(const PairedComparison& c) {
+  json unpaired = json::array();
+  for (const auto& p : c.unpaired) unpaired.push_back(p.string());
+  return {{"paired", c.paired},
+          {"goal_difference_per_match", c.goal_difference},
+          {"baseline_goal_difference_per_match", c.baseline_goal_difference},
+          {"delta_per_match", c.delta},
+          {"standard_error", c.standard_error},
+          {"own_penalty_area_violations", c.violations},
+          {"baseline_own_penalty_area_violations", c.baseline_violations},
+          {"unpaired", unpaired}};
+}
+
+std::string to_text(const PairedComparison& c, const std::string& baseline_name) {
+  std::string out =
+      fmt::format("\nAgainst the baseline {}: {} matches paired by seed", baseline_name, c.paired);
+  if (!c.unpaired.empty()) out += fmt::format(", {} logs without a partner", c.unpaired.size());
+  out += "\n";
+  if (c.paired == 0) return out + "  nothing to compare: no seed is in both series\n";
+  out += fmt::format(
+      "  goal difference per match {:+.2f}, baseline {:+.2f}: change {:+.2f} ± {:.2f} (standard "
+      "error of the paired differences)\n",
+      c.goal_difference, c.baseline_goal_difference, c.delta, c.standard_error);
+  out += fmt::format("  10-second violations by CS Freiburg {}, baseline {}\n", c.violations,
+                     c.baseline_violations);
+  return out;
+}
+
 }  // namespace csf::match

@@ -123,4 +123,20 @@ nlohmann::json series_json(const std::vector<SeriesMatch>& matches, const Report
 std::string series_text(const std::vector<SeriesMatch>& matches, const Report& total,
                         const std::vector<SeriesProblem>& left_out);
 
+/// A series against a baseline series on the same seeds (csf report LOG... --baseline DIR): an
+/// A/B test of a change. Matches are paired by the seed in their log headers.
+struct PairedComparison {
+  int paired = 0;
+  double goal_difference = 0.0;           // own − opp per match, this series, over the pairs
+  double baseline_goal_difference = 0.0;  // the same, the baseline
+  double delta = 0.0;                     // mean over the pairs of this − baseline
+  double standard_error = 0.0;            // of delta (sample sd / √pairs); 0 below two pairs
+  int violations = 0, baseline_violations = 0;  // CS Freiburg's, over the pairs
+  std::vector<std::filesystem::path> unpaired;  // logs without a partner (or without a seed)
+};
+PairedComparison compare_series(const std::vector<SeriesMatch>& series,
+                                const std::vector<SeriesMatch>& baseline);
+nlohmann::json to_json(const PairedComparison& comparison);
+std::string to_text(const PairedComparison& comparison, const std::string& baseline_name);
+
 }  // namespace csf::match
