@@ -105,6 +105,14 @@ struct ReportOptions {
   double trace_seconds = 60.0;  // --trace-seconds: window of one trace picture; 0: per half
 };
 int report_command(const ReportOptions& options);
+/// A match of a series that left no log to report, and why (csf match --seeds).
+struct MissingMatch {
+  std::filesystem::path log;
+  std::string error;
+};
+/// csf report's series report of options.logs (one or more), `missing` named among the logs
+/// left out. Exit status as csf report's.
+int series_report(const ReportOptions& options, const std::vector<MissingMatch>& missing = {});
 
 struct LogDumpOptions {
   std::filesystem::path log;

@@ -14,6 +14,16 @@ csf::app::OutputFormat to_format(const std::string& name) {
   return name == "json" ? csf::app::OutputFormat::json : csf::app::OutputFormat::text;
 }
 
+// A repeatable --plugins taking one value per occurrence: a greedy list would swallow the files
+// that follow it ("lint --plugins DIR a.ebn b.ebn" took a.ebn for a plugin).
+CLI::Option* add_plugins_option(CLI::App* command, std::vector<std::filesystem::path>& dirs,
+                                const std::string& description) {
+  return command->add_option("--plugins", dirs, description)
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,15 +58,9 @@ int main(int argc, char** argv) {
   auto* check_cmd = config_cmd->add_subcommand(
       "check", "Check a configuration: syntax, keys, plugins, components, parameters, schedules");
   check_cmd->add_option("FILE", check.file, "The configuration file")->required();
-  // One value per --plugins (repeat the option for more): a greedy list would swallow the files
-  // that follow it ("lint --plugins DIR a.ebn b.ebn" took a.ebn for a plugin).
-  check_cmd
-      ->add_option("--plugins", check.plugin_paths,
-                   "Extra plugin directory or file (repeatable), searched before the file's "
-                   "[plugins] path")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  add_plugins_option(check_cmd, check.plugin_paths,
+                     "Extra plugin directory or file (repeatable), searched before the file's "
+                     "[plugins] path");
   check_cmd->add_option("--format", check_format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
@@ -72,13 +76,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"gcc", "json"}))
       ->capture_default_str();
   lint_cmd->add_flag("--werror", lint.werror, "Treat warnings as errors");
-  lint_cmd
-      ->add_option("--plugins", lint.plugin_dirs,
-                   "Plugin directory or file (repeatable): check skills and their parameters "
-                   "against what the plugins declare (E007)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  add_plugins_option(lint_cmd, lint.plugin_dirs,
+                     "Plugin directory or file (repeatable): check skills and their parameters "
+                     "against what the plugins declare (E007)");
 
   csf::app::FmtOptions fmt_options;
   auto* fmt_cmd =
@@ -136,12 +136,8 @@ int main(int argc, char** argv) {
           ->check(CLI::Range(0, 100000));
   match_cmd->add_option("--log", match.log,
                         "Write the match log here (JSON lines, one per cycle; docs/match.md)");
-  match_cmd
-      ->add_option("--plugins", match.plugin_dirs,
-                   "Plugin directory, searched before the default ones (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  add_plugins_option(match_cmd, match.plugin_dirs,
+                     "Plugin directory, searched before the default ones (repeatable)");
   match_cmd->add_flag("--realtime", match.realtime, "Run at the speed of the wall clock");
   match_cmd->add_flag("--watch", match.watch,
                       "Reload changed network and role-field files between cycles (a broken "

@@ -18,7 +18,6 @@
 #include <vector>
 
 #include <csf/error.hpp>
-#include <csf/match/report.hpp>
 
 #include "commands.hpp"
 
@@ -146,7 +145,7 @@ int match_series_command(const MatchCommandOptions& options, const MatchSeriesOp
   };
   std::map<pid_t, std::uint64_t> running;  // pid → seed
   std::vector<std::uint64_t> played;
-  std::vector<match::SeriesProblem> failed;
+  std::vector<MissingMatch> failed;
   std::size_t next = 0, done = 0;
   const std::size_t total = series.seeds.size();
   while (next < total || !running.empty()) {
@@ -184,23 +183,18 @@ int match_series_command(const MatchCommandOptions& options, const MatchSeriesOp
       fmt::print(stderr, "[{}/{}] {}\n", done, total, why);
     }
   }
-  std::vector<match::SeriesMatch> matches;
-  for (const std::uint64_t seed : series.seeds) {
-    if (std::find(played.begin(), played.end(), seed) == played.end()) continue;
-    try {
-      matches.push_back({log_of(seed), match::compute_report(match::read_match_log(log_of(seed)))});
-    } catch (const std::exception& e) {
-      failed.push_back({log_of(seed), e.what()});
-    }
-  }
-  if (matches.empty()) {
+  if (played.empty()) {
     fmt::print(stderr, "csf match: none of the {} matches could be played\n", total);
     return 1;
   }
-  std::vector<match::Report> reports;
-  for (const auto& m : matches) reports.push_back(m.report);
-  fmt::print("{}", match::series_text(matches, match::combine_reports(reports), failed));
-  return failed.empty() ? 0 : 1;
+  // The logs in the order of the seeds given, reported as csf report LOG... reports them.
+  ReportOptions report;
+  for (const std::uint64_t seed : series.seeds) {
+    if (std::find(played.begin(), played.end(), seed) != played.end()) {
+      report.logs.push_back(log_of(seed));
+    }
+  }
+  return series_report(report, failed);
 }
 
 }  // namespace csf::app

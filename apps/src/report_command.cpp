@@ -93,7 +93,9 @@ std::vector<std::filesystem::path> logs_in(const std::filesystem::path& dir) {
   return files;
 }
 
-int series(const ReportOptions& options) {
+}  // namespace
+
+int series_report(const ReportOptions& options, const std::vector<MissingMatch>& missing) {
   // The baseline first: a wrong directory is refused before anything is printed.
   std::optional<Reported> baseline;
   if (!options.baseline.empty()) baseline = report_all(logs_in(options.baseline));
@@ -101,6 +103,7 @@ int series(const ReportOptions& options) {
   const auto& matches = reported.matches;
   auto& left_out = reported.left_out;
   const bool unreadable = reported.unreadable;
+  for (const auto& m : missing) left_out.push_back({m.log, m.error});
   if (baseline) {
     for (const auto& p : baseline->left_out) left_out.push_back({p.log, "baseline: " + p.error});
   }
@@ -129,8 +132,6 @@ int series(const ReportOptions& options) {
   return left_out.empty() ? 0 : 1;
 }
 
-}  // namespace
-
 int report_command(const ReportOptions& options) {
   try {
     if (options.logs.size() > 1 && !options.plots.empty()) {
@@ -145,7 +146,7 @@ int report_command(const ReportOptions& options) {
       return 2;
     }
     return options.logs.size() == 1 && options.baseline.empty() ? one_match(options)
-                                                                : series(options);
+                                                                : series_report(options);
   } catch (const Error& e) {
     fmt::print(stderr, "csf report: {}\n", e.what());
     return e.code() == ErrorCode::io ? 2 : 1;

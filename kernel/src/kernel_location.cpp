@@ -17,9 +17,8 @@ std::filesystem::path kernel_library_dir() {
   return {};
 }
 
-bool kernel_in_build_tree() {
+bool is_build_tree_kernel_dir(const std::filesystem::path& lib_dir) {
   std::error_code ec;
-  const std::filesystem::path lib_dir = kernel_library_dir();
   return !lib_dir.empty() && std::filesystem::equivalent(lib_dir, CSF_BUILD_KERNEL_DIR, ec);
 }
 

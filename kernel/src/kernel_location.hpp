@@ -8,7 +8,7 @@ namespace csf::detail {
 /// The directory holding the loaded libcsf_kernel.so (empty if it cannot be told).
 std::filesystem::path kernel_library_dir();
 
-/// Whether that library is the build tree's own (not an installed copy).
-bool kernel_in_build_tree();
+/// Whether `lib_dir` (kernel_library_dir()) is the build tree's own (not an installed copy).
+bool is_build_tree_kernel_dir(const std::filesystem::path& lib_dir);
 
 }  // namespace csf::detail

@@ -26,7 +26,7 @@ std::vector<std::filesystem::path> plugin_search_path(
     const std::filesystem::path build_dir = CSF_BUILD_PLUGIN_DIR;
     const std::filesystem::path lib_dir = detail::kernel_library_dir();
     // Only the kernel library of the build tree itself searches there, not an installed copy.
-    if (detail::kernel_in_build_tree() && std::filesystem::is_directory(build_dir, ec)) {
+    if (detail::is_build_tree_kernel_dir(lib_dir) && std::filesystem::is_directory(build_dir, ec)) {
       path.push_back(build_dir);
     }
     // <prefix>/lib/csf/plugins beside an installed kernel.

@@ -7,28 +7,22 @@ namespace csf {
 
 namespace {
 
-const char* source_dir(ShippedData data) {
-  switch (data) {
-    case ShippedData::networks:
-      return CSF_SOURCE_DIR "/networks";
-    case ShippedData::role_fields:
-      return CSF_SOURCE_DIR "/fields/definitions";
-    case ShippedData::strategy:
-      return CSF_SOURCE_DIR "/plugins/strategy/data";
-  }
-  return CSF_SOURCE_DIR;
-}
+// Where each kind of data lies in the source tree, and its name under <prefix>/share/csf.
+struct Location {
+  const char* source;
+  const char* installed;
+};
 
-const char* installed_name(ShippedData data) {
+Location location(ShippedData data) {
   switch (data) {
     case ShippedData::networks:
-      return "networks";
+      return {CSF_SOURCE_DIR "/networks", "networks"};
     case ShippedData::role_fields:
-      return "fields";
+      return {CSF_SOURCE_DIR "/fields/definitions", "fields"};
     case ShippedData::strategy:
-      return "strategy";
+      return {CSF_SOURCE_DIR "/plugins/strategy/data", "strategy"};
   }
-  return "";
+  return {CSF_SOURCE_DIR, ""};
 }
 
 }  // namespace
@@ -36,8 +30,9 @@ const char* installed_name(ShippedData data) {
 std::filesystem::path shipped_data_dir(ShippedData data) {
   const std::filesystem::path lib_dir = detail::kernel_library_dir();
   // A kernel that cannot tell where it lies is taken for the build tree's.
-  if (lib_dir.empty() || detail::kernel_in_build_tree()) return source_dir(data);
-  return (lib_dir / CSF_DATA_FROM_LIBDIR / installed_name(data)).lexically_normal();
+  const Location where = location(data);
+  if (lib_dir.empty() || detail::is_build_tree_kernel_dir(lib_dir)) return where.source;
+  return (lib_dir / CSF_DATA_FROM_LIBDIR / where.installed).lexically_normal();
 }
 
 }  // namespace csf
