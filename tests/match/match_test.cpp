@@ -92,6 +92,7 @@ TEST(MatchLog, HasAHeaderOneLinePerCycleAndASummary) {
   EXPECT_EQ(log.header.at("rushers").at("perception"), "camera");
   EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_fov_deg").get<double>(), 90.0);
   EXPECT_DOUBLE_EQ(log.header.at("rushers").at("camera_range").get<double>(), 5.0);
+  EXPECT_FALSE(log.header.at("rushers").at("charge").get<bool>());
   EXPECT_DOUBLE_EQ(log.header.at("rushers").at("speed").get<double>(), 1.5);
   EXPECT_EQ(log.cycles.size(), 200u);
   ASSERT_TRUE(log.summary.has_value());
@@ -165,6 +166,10 @@ TEST(Report, CountsTheTenSecondViolationsOfEachTeam) {
 TEST(Report, NamesTheOpponentFromTheHeaderAndCopesWithOldOrOddHeaders) {
   auto log = csf::match::read_match_log(played_log());
   log.header["rushers"]["perception"] = "omniscient";
+  EXPECT_EQ(csf::match::compute_report(log).against, "rushers (omniscient; 1.5 m/s)");
+  log.header["rushers"]["charge"] = true;  // `rusher_charge = true`: a different opponent
+  EXPECT_EQ(csf::match::compute_report(log).against, "rushers (omniscient; 1.5 m/s, charging)");
+  log.header["rushers"].erase("charge");  // a log from before the key existed: not known
   EXPECT_EQ(csf::match::compute_report(log).against, "rushers (omniscient; 1.5 m/s)");
   log.header.erase("rushers");  // a log from before the key existed
   EXPECT_EQ(csf::match::compute_report(log).against, "rushers");
@@ -392,9 +397,12 @@ TEST(MatchConfig, ReadsTheFileAndReportsUnknownKeysWithTheirPlace) {
   std::ofstream(file) << "seed = 9\nseconds = 30\nopponent = \"none\"\nfield = \"2002\"\n"
                          "plan_iterations = 400\nopponent_heading_tactics = false\n"
                          "rusher_perception = \"omniscient\"\nfields = \"my_fields\"\n"
-                         "rusher_camera_fov_deg = 360\nrusher_camera_range = 4\n";
+                         "rusher_camera_fov_deg = 360\nrusher_camera_range = 4\n"
+                         "rusher_charge = true\n";
   MatchOptions o;
+  EXPECT_FALSE(o.rusher_charge);  // the default: rushers that keep clear of CS Freiburg's robots
   EXPECT_TRUE(csf::match::read_match_config(file, o).empty());
+  EXPECT_TRUE(o.rusher_charge);
   EXPECT_EQ(o.rusher_perception, "omniscient");
   EXPECT_DOUBLE_EQ(o.rusher_camera_fov_deg, 360.0);
   EXPECT_DOUBLE_EQ(o.rusher_camera_range, 4.0);

@@ -214,6 +214,68 @@ TEST(OmniscientRushers, KnowTheBallWhereverItIs) {
   EXPECT_NEAR((*rushers.known_ball() - Eigen::Vector2d(2.0, 0.0)).norm(), 0.0, 1e-9);
 }
 
+// A rusher running through the ball towards the goal at −x, with a CS Freiburg robot standing
+// still on its line between it and the ball. Returns how far that robot was moved in
+// `seconds`, and the closest the two centres came.
+struct Encounter {
+  double pushed_m = 0.0;
+  double closest_m = 1e9;
+};
+
+Encounter run_into_a_standing_robot(const RusherConfig& config, double seconds) {
+  csf::sim::WorldConfig wc;
+  wc.robots.push_back(rusher({0.0, 0.0, std::numbers::pi}, config.speed));
+  csf::sim::RobotConfig standing;  // CS Freiburg's: differential drive, commanded to stand
+  standing.pose = {-1.2, 0.0, 0.0};
+  wc.robots.push_back(standing);
+  wc.ball_position = {-2.5, 0.0};
+  csf::sim::World world(wc);
+  Rushers rushers({0}, config);
+  Encounter out;
+  for (int cycle = 0; cycle < static_cast<int>(seconds / 0.1); ++cycle) {
+    world.set_command(0, rushers.commands(world).front());
+    world.step_cycle();
+    const Eigen::Vector2d a = world.robot(0).pose.position(), b = world.robot(1).pose.position();
+    out.closest_m = std::min(out.closest_m, (a - b).norm());
+  }
+  out.pushed_m = (world.robot(1).pose.position() - Eigen::Vector2d(-1.2, 0.0)).norm();
+  return out;
+}
+
+TEST(Rushers, StopShortOfAnOpposingRobotInsteadOfPushingIt) {
+  RusherConfig config;  // keep_clear 0.05 m
+  config.perception = RusherPerception::omniscient;
+  const Encounter e = run_into_a_standing_robot(config, 6.0);
+  RecordProperty("closest_m", std::to_string(e.closest_m));
+  const double circles = 2 * 0.5 * std::hypot(0.45, 0.42);  // both robots' circumcircles
+  EXPECT_LT(e.pushed_m, 0.01);
+  EXPECT_GT(e.closest_m, circles + 0.05 - 0.01);  // it arrived at the stand-off, not beyond
+  EXPECT_LT(e.closest_m, circles + 0.05 + 0.05);  // and did go there
+}
+
+TEST(Rushers, ThatChargeDriveThroughAnOpposingRobot) {
+  RusherConfig config;
+  config.perception = RusherPerception::omniscient;
+  config.charge = true;
+  const Encounter e = run_into_a_standing_robot(config, 6.0);
+  RecordProperty("pushed_m", std::to_string(e.pushed_m));
+  EXPECT_GT(e.pushed_m, 0.3);
+  EXPECT_LT(e.closest_m, 0.5);  // bodies in contact: 0.45 m nose to nose
+}
+
+TEST(Rushers, RefuseANegativeKeepClear) {
+  RusherConfig config;
+  config.perception = RusherPerception::omniscient;
+  config.keep_clear = -0.1;
+  try {
+    Rushers r({0}, config);
+    FAIL() << "built with a negative keep_clear";
+  } catch (const csf::Error& e) {
+    EXPECT_EQ(e.code(), csf::ErrorCode::config_invalid);
+    EXPECT_NE(std::string(e.what()).find("keep_clear"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Rushers, RefuseCameraPerceptionWithoutCamerasAndABadSearch) {
   const RusherConfig camera;  // the default
   try {

@@ -180,6 +180,7 @@ void Match::Impl::build() {
   if (options.opponent == "rushers") {
     RusherConfig rc;
     rc.speed = options.rusher_speed;
+    rc.charge = options.rusher_charge;
     rc.perception = options.rusher_perception == "omniscient" ? RusherPerception::omniscient
                                                               : RusherPerception::camera;
     sim::SensorConfig cameras;

@@ -18,7 +18,7 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
             root, "",
             {"seed", "seconds", "halves", "opponent", "field", "localization", "networks", "fields",
              "rusher_speed", "rusher_perception", "rusher_camera_fov_deg", "rusher_camera_range",
-             "bump_defense", "opponent_heading_tactics", "plan_iterations"});
+             "rusher_charge", "bump_defense", "opponent_heading_tactics", "plan_iterations"});
         if (auto v = r.integer(root, "seed", "", 0, 1'000'000'000'000)) {
           o.seed = static_cast<std::uint64_t>(*v);
         }
@@ -44,6 +44,9 @@ std::vector<ConfigProblem> read_match_config(const std::filesystem::path& file,
         }
         if (auto v = r.number(root, "rusher_camera_range", "", 0.5, 20.0)) {
           o.rusher_camera_range = *v;
+        }
+        if (auto v = r.value<bool>(root, "rusher_charge", "", "true or false")) {
+          o.rusher_charge = *v;
         }
         if (auto v = r.value<bool>(root, "bump_defense", "", "true or false")) o.bump_defense = *v;
         if (auto v = r.value<bool>(root, "opponent_heading_tactics", "", "true or false")) {

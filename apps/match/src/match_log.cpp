@@ -73,7 +73,8 @@ MatchLog::MatchLog(const std::filesystem::path& file, const Match& match)
     header["rushers"] = {{"speed", o.rusher_speed},
                          {"perception", o.rusher_perception},
                          {"camera_fov_deg", o.rusher_camera_fov_deg},
-                         {"camera_range", o.rusher_camera_range}};
+                         {"camera_range", o.rusher_camera_range},
+                         {"charge", o.rusher_charge}};
   }
   line(header.dump());
 }

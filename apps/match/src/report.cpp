@@ -179,9 +179,17 @@ std::string opponent_description(const json& header) {
   if (name != "rushers" || rushers == header.end() || !rushers->is_object()) return name;
   const std::string perception = text(*rushers, "perception", "?");
   const double speed = number(*rushers, "speed");
-  if (perception != "camera") return fmt::format("rushers ({}; {:g} m/s)", perception, speed);
-  return fmt::format("rushers (camera {:g}°, {:g} m; {:g} m/s)", number(*rushers, "camera_fov_deg"),
-                     number(*rushers, "camera_range"), speed);
+  // Charging rushers are a different opponent; logs from before the key was written were
+  // played by them, but say nothing (docs/match.md).
+  const auto charge = rushers->find("charge");
+  const char* charging =
+      charge != rushers->end() && charge->is_boolean() && charge->get<bool>() ? ", charging" : "";
+  if (perception != "camera") {
+    return fmt::format("rushers ({}; {:g} m/s{})", perception, speed, charging);
+  }
+  return fmt::format("rushers (camera {:g}°, {:g} m; {:g} m/s{})",
+                     number(*rushers, "camera_fov_deg"), number(*rushers, "camera_range"), speed,
+                     charging);
 }
 
 void set_own_figures(Report& r, TeamFigures own) {

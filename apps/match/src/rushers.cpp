@@ -15,7 +15,33 @@ namespace {
 
 constexpr double kReach = 0.3;  // m: a rusher's centre keeps this far inside the lines
 
+// The radius of a robot's circumcircle.
+double circle_radius(const sim::RobotConfig& rc) {
+  return 0.5 * std::hypot(rc.length, rc.width);
+}
+
 }  // namespace
+
+Eigen::Vector2d Rushers::keep_clear_of_opponents(const sim::World& world, int robot,
+                                                 Eigen::Vector2d v) const {
+  const sim::RobotConfig& self = world.robot_config(robot);
+  const Eigen::Vector2d p = world.robot(robot).pose.position();
+  for (int other = 0; other < world.robot_count(); ++other) {
+    const sim::RobotConfig& oc = world.robot_config(other);
+    if (other == robot || oc.team == self.team) continue;
+    const Eigen::Vector2d offset = world.robot(other).pose.position() - p;
+    const double distance = offset.norm();
+    if (distance < 1e-9) continue;
+    const Eigen::Vector2d towards = offset / distance;
+    // Approaching the stand-off distance like the position control (gain × gap), so the
+    // rusher arrives there at rest instead of braking late; closer than it, not at all.
+    const double stand_off = circle_radius(self) + circle_radius(oc) + config_.keep_clear;
+    const double allowed = std::max(0.0, config_.gain * (distance - stand_off));
+    const double closing = v.dot(towards);
+    if (closing > allowed) v -= (closing - allowed) * towards;
+  }
+  return v;
+}
 
 Rushers::Rushers(std::vector<int> robots, RusherConfig config, sim::SensorSuite* cameras)
     : robots_(std::move(robots)), config_(config), cameras_(cameras), clocks_(robots_.size()) {
@@ -25,6 +51,9 @@ Rushers::Rushers(std::vector<int> robots, RusherConfig config, sim::SensorSuite*
   if (!(config_.search_omega > 0.0 && config_.ball_memory_s >= 0.0)) {
     throw Error(ErrorCode::config_invalid,
                 "rushers: search_omega must be positive and ball_memory_s not negative");
+  }
+  if (!(config_.keep_clear >= 0.0 && std::isfinite(config_.keep_clear))) {
+    throw Error(ErrorCode::config_invalid, "rushers: keep_clear must be a distance >= 0 m");
   }
 }
 
@@ -111,7 +140,7 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     }
     // The 10-second rule. The body counts as in an area when its circumcircle overlaps it, a
     // little earlier than the referee's exact test.
-    const double body = 0.5 * std::hypot(rc.length, rc.width);
+    const double body = circle_radius(rc);
     std::optional<sim::Rect> area;
     for (const sim::End end : {sim::End::own, sim::End::opponent}) {
       if (field.penalty_area(end).contains(p, body)) area = field.penalty_area(end);
@@ -140,6 +169,7 @@ std::vector<model::MotionCommand> Rushers::commands(const sim::World& world) {
     }
     Eigen::Vector2d v = config_.gain * (target - p);
     if (v.norm() > config_.speed) v *= config_.speed / v.norm();
+    if (!config_.charge) v = keep_clear_of_opponents(world, r, v);
     // Face the goal (the kicker is at the front); with a camera, far from the ball face the
     // ball, to keep it in view.
     const bool face_ball = config_.perception == RusherPerception::camera &&

@@ -53,6 +53,9 @@ struct MatchOptions {
   // range. Otherwise the simulator's ball sensor, noise and misses included.
   double rusher_camera_fov_deg = 90.0;
   double rusher_camera_range = 5.0;  // m
+  // true: the rushers drive through CS Freiburg's robots, pushing them (RusherConfig::charge);
+  // false: they stop short of them, as a team under the rules must.
+  bool rusher_charge = false;
   // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
   // same seed then plays the same match on any machine and load (0: the time budget).
   int plan_iterations = 0;

@@ -5,11 +5,12 @@
 //   seed = 7
 //   seconds = 300          # per half
 //   halves = 2
-//   opponent = "rushers"   # rushers | none
+//   opponent = "rushers"   # rushers | freiburg | none
 //   field = "2001"         # 2001 | 2002
 //   localization = "LineLocalization"
 //   networks = "networks"  # relative to the file
 //   rusher_speed = 1.5
+//   rusher_charge = false  # true: the rushers drive through CS Freiburg's robots
 //   bump_defense = true   # default: off against the rushers, on otherwise
 //   opponent_heading_tactics = true   # default: off against the rushers, on otherwise
 //   plan_iterations = 0    # > 0: iteration-bounded path queries, repeatable matches

@@ -17,6 +17,9 @@
 //    a mouth (a light barrier between the flippers) are exact.
 //  * omniscient: the true ball, every cycle, whatever is in view; they always face the goal.
 //
+// They do not charge opposing robots (RusherConfig::charge, keep_clear): by their own drive
+// they stop short of touching one, as a team under the rules must.
+//
 // They keep the 10-second rule as every team must (paper, footnote 5): a rusher that has been
 // in a penalty area for `area_limit_s` runs out of it and stays out for `area_rest_s`, waiting
 // at the area's edge if the ball is inside. Without this they camped in the CS Freiburg
@@ -49,6 +52,19 @@ struct RusherConfig {
   double ball_memory_s = 2.0;     // s: a ball nobody has seen for longer is searched for
   double face_ball_beyond = 1.0;  // m: farther from the ball, a rusher faces it
   double search_omega = 2.0;      // rad/s, > 0: the turn while searching
+  // Pushing an opponent is a foul in football (FIFA Law 12, which the league's rules adapt) and
+  // in every robot league ("substantial contact"); a referee would not let a team drive through
+  // its opponents. So a rusher's own drive takes it no closer to an opposing robot than their
+  // circumcircles touching plus keep_clear: the part of its velocity towards that robot is
+  // capped at gain × (distance − that stand-off), none once there. It still plays a ball lying
+  // at an opponent's front (it reaches the ball, not the body), is still pushed by its own
+  // teammates (they do not avoid each other), and still bumps into robots the circles miss.
+  // charge = true: the rushers before this rule, which drove through everything in their way
+  // (40 full matches, seeds 1-40, 1000 planner iterations: 394:384 and 78 10-second
+  // violations by CS Freiburg, most of them robots pushed into their own penalty area; with
+  // keep_clear 0.05 m: 393:283 and 15).
+  bool charge = false;
+  double keep_clear = 0.05;  // m, >= 0
 };
 
 /// The rushers' controller. Stateful: it remembers how long each rusher has been in a
@@ -74,6 +90,9 @@ class Rushers {
     double entered_s = -1.0;     // World::time() the rusher entered a penalty area; < 0: outside
     double rest_until_s = -1.0;  // keeps out of the penalty areas until then
   };
+  // `v` (world frame) with no part towards an opposing robot closer than keep_clear allows.
+  Eigen::Vector2d keep_clear_of_opponents(const sim::World& world, int robot,
+                                          Eigen::Vector2d v) const;
   // The team ball of this cycle (camera: this cycle's sightings or the remembered one).
   std::optional<Eigen::Vector2d> perceive(const sim::World& world);
 
