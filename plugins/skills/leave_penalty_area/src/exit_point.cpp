@@ -61,4 +61,18 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
   return best_free ? best_free : best_any;
 }
 
+std::optional<double> straight_exit_distance(const sim::Field& field, const sim::Rect& area,
+                                             const model::Pose2D& pose, double direction,
+                                             double reach, double range) {
+  constexpr double kStep = 0.02;  // m
+  const Eigen::Vector2d axis(direction * std::cos(pose.theta), direction * std::sin(pose.theta));
+  const sim::Rect playing = field.playing_area();
+  for (double s = 0.0; s <= range; s += kStep) {
+    const Eigen::Vector2d p = pose.position() + s * axis;
+    if (!playing.contains(p, -reach)) return std::nullopt;
+    if (!area.contains(p, reach)) return s;
+  }
+  return std::nullopt;
+}
+
 }  // namespace csf::skills::leave_penalty_area

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include <csf/model/geometry.hpp>
 #include <csf/planning/planner.hpp>
 #include <csf/planning/scene.hpp>
 #include <csf/sim/field.hpp>
@@ -22,5 +23,13 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
                                           double clearance, const Eigen::Vector2d& position,
                                           const planning::PathPlanner& planner,
                                           const planning::Scene& scene);
+
+/// How far a robot at `pose` with circumscribed radius `reach` drives straight along its axis
+/// (`direction` +1 forwards, -1 backwards) until its circle is out of `area`, its centre then
+/// at least `reach` inside the playing area; none if that takes more than `range` or the way
+/// first leaves the playing area (into a wall or the goal).
+std::optional<double> straight_exit_distance(const sim::Field& field, const sim::Rect& area,
+                                             const model::Pose2D& pose, double direction,
+                                             double reach, double range);
 
 }  // namespace csf::skills::leave_penalty_area

@@ -10,6 +10,7 @@
 // its axis, the way with more room, for kBackOffTime, then plans again (match logs: field players
 // stood still like that for 1-22 s until the referee counted a violation). Outside every area it
 // stands (docs/skills_approach.md).
+#include <algorithm>
 #include <cmath>
 #include <csf/model/motion.hpp>
 #include <csf/model/role.hpp>
@@ -47,6 +48,13 @@ constexpr double kMovingOmega = 0.3;   // rad/s
 // How far ahead the back-off direction looks at the room: more than the back-off drives.
 constexpr double kRoomRange = 2.0;  // m
 
+// Straight out along its axis when that is at most kStraightRange and free of robots, with
+// kStraightSlack to spare; at kStraightMinSpeed and more, faster the farther.
+constexpr double kStraightRange = 0.8;     // m
+constexpr double kStraightSlack = 0.05;    // m
+constexpr double kStraightMinSpeed = 0.2;  // m/s
+constexpr double kStraightGain = 1.5;      // 1/s
+
 class LeavePenaltyArea final : public csf::Skill {
  public:
   static csf::ComponentSpec describe() {
@@ -66,6 +74,7 @@ class LeavePenaltyArea final : public csf::Skill {
     navigator_.emplace(config);
     planner_.emplace(config.planner);
     clearance_ = csf::skills::Body{}.radius() + p.real("margin");
+    max_speed_ = p.real("max_speed");
   }
 
   void start(csf::Context&) override { forget(); }
@@ -113,6 +122,26 @@ class LeavePenaltyArea final : public csf::Skill {
       return;
     }
 
+    // Straight out, on until the margin is clear too (the body left the area before that).
+    const std::optional<csf::sim::End> straight_from = end ? end : (straight_ ? exit_end_ : end);
+    if (straight_from) {
+      if (const auto way = straight_exit(world, field_.penalty_area(*straight_from))) {
+        straight_ = true;
+        command.v = way->speed;
+        last_moving_ = true;
+        csf::model::TeamMessage message;
+        message.path = csf::model::PathAnnouncement{context.read<csf::model::RoleState>().role,
+                                                    {position, way->end}, std::abs(way->speed)};
+        outbox.messages.push_back(std::move(message));
+        return;
+      }
+    }
+    if (!end && straight_) {
+      forget();  // out along its axis with the margin: done, stand
+      return;
+    }
+    straight_ = false;
+
     csf::skills::NavigationRequest request =
         csf::skills::navigation_request(context, field_, world, *exit_);
     request.push_when_blocked = true;  // boxed in by robots: push out rather than break the rule
@@ -128,6 +157,7 @@ class LeavePenaltyArea final : public csf::Skill {
 
  private:
   void forget() {
+    straight_ = false;
     exit_.reset();
     exit_end_.reset();
     if (navigator_) navigator_->reset();
@@ -151,6 +181,39 @@ class LeavePenaltyArea final : public csf::Skill {
     return csf::seconds(now - anchor_->since) >= kStuckTime;
   }
 
+  // The speed (signed: backwards < 0) that takes the robot out of `area` straight along its
+  // axis, if that way is short and free: a differential drive then leaves without turning.
+  // Match logs: it planned round teammates standing just outside the line, to an exit a metre
+  // away, and the referee counted a violation on the way.
+  struct StraightWay {
+    double speed = 0.0;  // m/s, < 0 backwards
+    Eigen::Vector2d end = Eigen::Vector2d::Zero();
+  };
+  std::optional<StraightWay> straight_exit(const csf::model::WorldModel& world,
+                                           const csf::sim::Rect& area) const {
+    const csf::model::Pose2D self = world.self.pose();
+    const double r = csf::skills::Body{}.radius();
+    const std::vector<csf::fields::Disc> robots =
+        csf::skills::ball_play::situation_of(world).robots();
+    std::optional<double> best;
+    for (const double direction : {1.0, -1.0}) {
+      const auto distance = leave::straight_exit_distance(field_, area, self, direction,
+                                                          clearance_, kStraightRange);
+      if (!distance || *distance <= 0.0) continue;
+      const double heading = direction > 0 ? self.theta : self.theta + std::numbers::pi;
+      const double room = csf::skills::ball_play::room_ahead(field_, self.position(), heading,
+                                                             robots, r, kRoomRange);
+      if (room < *distance + kStraightSlack) continue;
+      if (!best || *distance < std::abs(*best)) best = direction * *distance;
+    }
+    if (!best) return std::nullopt;
+    const double speed =
+        std::clamp(kStraightMinSpeed + kStraightGain * std::abs(*best), kStraightMinSpeed,
+                   max_speed_);
+    const Eigen::Vector2d axis(std::cos(self.theta), std::sin(self.theta));
+    return StraightWay{*best >= 0 ? speed : -speed, self.position() + *best * axis};
+  }
+
   // +1 if the robot has at least as much room driving straight forwards as backwards, else -1:
   // room until its centre meets the border or its circle another robot's.
   double back_off_sign(const csf::model::WorldModel& world) const {
@@ -169,6 +232,8 @@ class LeavePenaltyArea final : public csf::Skill {
   std::optional<csf::skills::Navigator> navigator_;
   std::optional<csf::planning::PathPlanner> planner_;
   double clearance_ = 0.46;
+  double max_speed_ = 0.8;
+  bool straight_ = false;  // leaving straight along the axis (straight_exit)
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
   struct Anchor {

@@ -199,6 +199,44 @@ TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {
   EXPECT_LT(std::abs(csf::model::normalize_angle(run.pose.theta - kPi)), 0.3);  // not turned
 }
 
+TEST(LeavePenaltyArea, WhenTheWayAlongItsAxisIsShortAndFreeItLeavesWithoutTurning) {
+  // Just inside the own area, heading 29° off the way out: 0.41 m straight ahead its circle
+  // is clear by the margin. Turning first to the nearest exit point costs time a pinned or
+  // hurried robot does not have.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  const csf::sim::Field field = csf::sim::Field::rules_2001();
+  Pose2D pose{-3.4, 0.5, 0.5};
+  double left_after = -1.0;
+  for (int k = 0; k < 20; ++k) {
+    skill.put(world_of(pose, 2));
+    skill.tick();
+    const MotionCommand c = skill.get<MotionCommand>();
+    EXPECT_EQ(c.omega, 0.0) << "cycle " << k;
+    if (k == 0) {
+      EXPECT_GT(c.v, 0.0);
+      ASSERT_EQ(skill.get<SkillOutbox>().messages.size(), 1u);  // the straight way, announced
+      ASSERT_TRUE(skill.get<SkillOutbox>().messages.front().path);
+      EXPECT_EQ(skill.get<SkillOutbox>().messages.front().path->waypoints.size(), 2u);
+    }
+    pose = drive(pose, c, kPeriod);
+    if (left_after < 0 && !in_area(field, End::own, pose)) left_after = (k + 1) * kPeriod;
+  }
+  EXPECT_GT(left_after, 0.0);
+  EXPECT_LT(left_after, 1.0);
+  EXPECT_NEAR(pose.theta, 0.5, 1e-9);                    // it never turned
+  EXPECT_NEAR(gap_outside(End::own, pose), 0.15, 0.06);  // and stopped clear by the margin
+  EXPECT_NEAR(pose.y, 0.5 + std::tan(0.5) * (pose.x + 3.4), 1e-6);  // on its axis
+}
+
+TEST(LeavePenaltyArea, ARobotOnItsAxisSendsItRoundInstead) {
+  // The same start, an opponent standing where the straight way leads.
+  const Leave run = leave({-3.4, 0.5, 0.5}, End::own, {{-2.75, 0.86, 0.0}}, 60);
+  expect_left(run, End::own, 4.0);
+  EXPECT_GT(run.closest_opponent, 0.61);  // the circles (0.3085 m) at most touch: no contact
+}
+
 TEST(LeavePenaltyArea, LeavesOnThe2002FieldToo) {
   const Leave run = leave({-4.1, 1.0, 0.0}, End::own, {}, 60, {{"field", "2002"}}, "2002");
   expect_left(run, End::own, 3.0);
