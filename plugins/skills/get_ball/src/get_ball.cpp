@@ -65,7 +65,7 @@ class GetBall final : public csf::Skill {
         command.flippers = Flippers::closed;
       } else {
         command = csf::skills::get_ball::steer(steering_, pose, ball, other_robots(world));
-        if (keepers_ball(pose, ball, command)) command.v = 0.0;
+        if (keepers_ball(pose, ball, command)) command.v = keepers_ball_speed(pose);
       }
     }
     last_ = within_acceleration(command, std::chrono::duration<double>(context.period()).count());
@@ -75,6 +75,7 @@ class GetBall final : public csf::Skill {
  private:
   static constexpr double kHoldTolerance = 0.03;          // m
   static constexpr double kLookAhead = 0.2;               // s, of driving on before the edge
+  static constexpr double kBackOutSpeed = 0.2;            // m/s, out of the area for its ball
   static constexpr double kMaxAcceleration = 1.5;         // m/s², the drive's (csf::sim)
   static constexpr double kMaxAngularAcceleration = 6.0;  // rad/s²
 
@@ -92,6 +93,15 @@ class GetBall final : public csf::Skill {
         pose.position() +
         kLookAhead * command.v * Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta));
     return keep_out.contains(next, steering_.body.radius());
+  }
+
+  // Waiting for the keeper's ball: standing, or backing out while any part of the body (its
+  // circle) is in the area. Turning to the ball at the edge swings the corners in, and a push
+  // moves it in; standing there it broke the 10-second rule (match logs: 6 s still, 5 mm in).
+  // It faces the ball, which is in the area, so backing takes it out.
+  double keepers_ball_speed(const csf::model::Pose2D& pose) const {
+    const csf::sim::Rect area = field_.penalty_area(csf::sim::End::own);
+    return area.contains(pose.position(), steering_.body.radius()) ? -kBackOutSpeed : 0.0;
   }
 
   static std::vector<Eigen::Vector2d> other_robots(const csf::model::WorldModel& world) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <csf/error.hpp>
+#include <csf/sim/field.hpp>
 #include <csf/skills/body.hpp>
 #include <csf/skills/test/scripted_world.hpp>
 #include <csf/testing/harness.hpp>
@@ -133,6 +134,16 @@ TEST(GetBall, ABallInTheOwnPenaltyAreaIsTheKeepersItWaitsAtTheEdge) {
   EXPECT_GT(from_inside.cycles_to_mouth, 0);
   // A ball outside the area it takes as ever.
   expect_caught(capture({-1.8, 0.2, kPi}, {-3.0, 0.2}), 60);
+}
+
+TEST(GetBall, WaitingForTheKeepersBallWithItsBodyInTheAreaItBacksOut) {
+  // Its centre just outside the area (x > −3.5), a front corner inside, the ball in the area
+  // ahead: it does not stand there (the 10-second rule) but backs out facing the ball.
+  const Capture run = capture({-3.4, 0.9, kPi - 0.3}, {-3.9, 0.7}, {}, {}, 30);
+  EXPECT_LT(run.cycles_to_mouth, 0);
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(csf::sim::End::own);
+  EXPECT_FALSE(area.contains(run.pose.position(), Body{}.radius()));  // wholly out
+  EXPECT_LT(run.pose.x, -3.5 + Body{}.radius() + 0.15);  // and no farther than the edge
 }
 
 TEST(GetBall, DrivesAroundAnOpponentInTheWay) {
