@@ -11,6 +11,7 @@
 
 #include <csf/error.hpp>
 #include <csf/fields/geometry_goal.hpp>
+#include <csf/skills/field_scene.hpp>
 
 namespace csf::behavior {
 
@@ -33,36 +34,6 @@ double bearing(const model::Pose2D& self, const Eigen::Vector2d& p) {
 double direction(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const Eigen::Vector2d d = to - from;
   return std::atan2(d.y(), d.x());
-}
-
-// The body's corners (length along the heading).
-std::array<Eigen::Vector2d, 4> corners(const model::Pose2D& pose, double length, double width) {
-  std::array<Eigen::Vector2d, 4> out;
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const std::array<std::pair<double, double>, 4> local{{{length / 2, width / 2},
-                                                        {-length / 2, width / 2},
-                                                        {-length / 2, -width / 2},
-                                                        {length / 2, -width / 2}}};
-  for (std::size_t i = 0; i < 4; ++i) {
-    const auto [x, y] = local[i];
-    out[i] = {pose.x + c * x - s * y, pose.y + s * x + c * y};
-  }
-  return out;
-}
-
-// Whether the body overlaps the area, as the referee judges it. A body smaller than the area
-// in both directions cannot cross it without a corner of one inside the other.
-bool overlaps(const model::Pose2D& pose, const skills::Body& body, const sim::Rect& area) {
-  for (const auto& c : corners(pose, body.length, body.width)) {
-    if (area.contains(c)) return true;
-  }
-  for (const Eigen::Vector2d& c :
-       {Eigen::Vector2d(area.x_min, area.y_min), Eigen::Vector2d(area.x_min, area.y_max),
-        Eigen::Vector2d(area.x_max, area.y_min), Eigen::Vector2d(area.x_max, area.y_max)}) {
-    const Eigen::Vector2d l = pose.to_local(c);
-    if (std::abs(l.x()) <= body.length / 2 && std::abs(l.y()) <= body.width / 2) return true;
-  }
-  return false;
 }
 
 // The nearest of `robots` to `p`, or nothing.
@@ -280,8 +251,9 @@ void SoccerInputs::timers(const model::WorldModel& world, const model::Odometry*
   out.set("self.stall_time", stall_time_);
 
   const model::Pose2D self = world.self.pose();
-  const bool in_area = overlaps(self, config_.body, config_.field.penalty_area(sim::End::own)) ||
-                       overlaps(self, config_.body, config_.field.penalty_area(sim::End::opponent));
+  const bool in_area =
+      skills::body_overlaps(self, config_.body, config_.field.penalty_area(sim::End::own)) ||
+      skills::body_overlaps(self, config_.body, config_.field.penalty_area(sim::End::opponent));
   penalty_area_time_ = in_area ? penalty_area_time_ + dt : 0.0;
   out.set("self.penalty_area_time", penalty_area_time_);
 }

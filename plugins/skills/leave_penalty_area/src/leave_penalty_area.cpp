@@ -9,8 +9,9 @@
 // getting anywhere, typically in the corner by the goal line with its front at the end wall,
 // where it cannot turn, or wedged between its keeper and a teammate — it drives straight along
 // its axis, the way with more room, for kBackOffTime, then plans again (match logs: field players
-// stood still like that for 1-22 s until the referee counted a violation). Outside every area it
-// stands (docs/skills_approach.md).
+// stood still like that for 1-22 s until the referee counted a violation); pinned with the body
+// only just over the line, it turns or moves the least that takes it out, and holds there.
+// Outside every area it stands (docs/skills_approach.md).
 #include <algorithm>
 #include <cmath>
 #include <csf/model/motion.hpp>
@@ -25,6 +26,7 @@
 #include <csf/skills/navigator.hpp>
 #include <csf/skills/skill_parameters.hpp>
 #include <csf/time.hpp>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -48,6 +50,13 @@ constexpr double kMovingOmega = 0.3;   // rad/s
 
 // How far ahead the back-off direction looks at the room: more than the back-off drives.
 constexpr double kRoomRange = 2.0;  // m
+
+// A body just over the line steps out: a turn of at most kStepTurn, or a straight move of at
+// most kStepMove, that leaves the referee's rectangle outside the area.
+constexpr double kStepTurn = 20.0 * std::numbers::pi / 180.0;  // rad
+constexpr double kStepMove = 0.15;                             // m
+constexpr double kStepOmega = 2.0;                             // rad/s
+constexpr double kStepSpeed = 0.3;                             // m/s
 
 // Straight out along its axis when that is at most kStraightRange and free of robots, with
 // kStraightSlack to spare; at kStraightMinSpeed and more, faster the farther.
@@ -108,11 +117,31 @@ class LeavePenaltyArea final : public csf::Skill {
     if (!exit_) return;  // outside every area: stand
 
     const csf::TimePoint now = context.now();
+    const csf::sim::Rect area = field_.penalty_area(exit_end_.value_or(csf::sim::End::own));
+    if (stepping_) {
+      // Stepped out when pinned: hold there while the body stays out (a way round would turn
+      // it back in); step again if it is pushed back in.
+      if (!csf::skills::body_overlaps(world.self.pose(), csf::skills::Body{}, area)) return;
+      if (const auto step = step_out(world.self.pose(), area)) {
+        command = *step;
+        last_moving_ = true;
+        return;
+      }
+      stepping_ = false;
+    }
     if (back_off_until_ && now < *back_off_until_) {
       command.v = back_off_v_;
       return;
     }
     if (pinned(world.self.pose(), now)) {
+      // Only just over the line: out with the least motion, which a crowd often still allows.
+      if (const auto step = step_out(world.self.pose(), area)) {
+        stepping_ = true;
+        command = *step;
+        anchor_.reset();
+        last_moving_ = true;
+        return;
+      }
       // Straight along its axis, the way with more room: often the only way a pinned
       // differential drive can move at all.
       back_off_v_ = kBackOffSpeed * back_off_sign(world);
@@ -131,8 +160,8 @@ class LeavePenaltyArea final : public csf::Skill {
         command.v = way->speed;
         last_moving_ = true;
         csf::model::TeamMessage message;
-        message.path = csf::model::PathAnnouncement{context.read<csf::model::RoleState>().role,
-                                                    {position, way->end}, std::abs(way->speed)};
+        message.path = csf::model::PathAnnouncement{
+            context.read<csf::model::RoleState>().role, {position, way->end}, std::abs(way->speed)};
         outbox.messages.push_back(std::move(message));
         return;
       }
@@ -159,6 +188,7 @@ class LeavePenaltyArea final : public csf::Skill {
  private:
   void forget() {
     straight_ = false;
+    stepping_ = false;
     exit_.reset();
     exit_end_.reset();
     if (navigator_) navigator_->reset();
@@ -186,6 +216,46 @@ class LeavePenaltyArea final : public csf::Skill {
   // axis, if that way is short and free: a differential drive then leaves without turning.
   // Match logs: it planned round teammates standing just outside the line, to an exit a metre
   // away, and the referee counted a violation on the way.
+  // The least motion that takes the body (its rectangle, as the referee sees it) out of `area`
+  // when it is only just in: the referee times an uninterrupted stay, and a robot pinned on the
+  // line can often still turn a little or move a hand's breadth (match logs: 9 of 22
+  // violations had the body that close to outside in their last 5 s, and a planned way out
+  // first turned it deeper in). Nothing if the body is out, or deeper in than that.
+  std::optional<csf::model::MotionCommand> step_out(const csf::model::Pose2D& self,
+                                                    const csf::sim::Rect& area) const {
+    const csf::skills::Body body;
+    if (!csf::skills::body_overlaps(self, body, area)) return std::nullopt;
+    const csf::sim::Rect playing = field_.playing_area();
+    std::optional<csf::model::MotionCommand> best;
+    double best_time = std::numeric_limits<double>::infinity();
+    constexpr int kSteps = 4;
+    for (int k = 1; k <= kSteps; ++k) {
+      for (const double sign : {1.0, -1.0}) {
+        const double turn = sign * kStepTurn * k / kSteps;
+        csf::model::Pose2D turned = self;
+        turned.theta += turn;
+        if (std::abs(turn) / kStepOmega < best_time &&
+            !csf::skills::body_overlaps(turned, body, area)) {
+          best_time = std::abs(turn) / kStepOmega;
+          best = csf::model::MotionCommand{};
+          best->omega = sign * kStepOmega;
+        }
+        const double move = sign * kStepMove * k / kSteps;
+        csf::model::Pose2D moved = self;
+        moved.x += move * std::cos(self.theta);
+        moved.y += move * std::sin(self.theta);
+        if (std::abs(move) / kStepSpeed < best_time &&
+            playing.contains(moved.position(), -body.width / 2) &&
+            !csf::skills::body_overlaps(moved, body, area)) {
+          best_time = std::abs(move) / kStepSpeed;
+          best = csf::model::MotionCommand{};
+          best->v = sign * kStepSpeed;
+        }
+      }
+    }
+    return best;
+  }
+
   struct StraightWay {
     double speed = 0.0;  // m/s, < 0 backwards
     Eigen::Vector2d end = Eigen::Vector2d::Zero();
@@ -198,8 +268,8 @@ class LeavePenaltyArea final : public csf::Skill {
         csf::skills::ball_play::situation_of(world).robots();
     std::optional<double> best;
     for (const double direction : {1.0, -1.0}) {
-      const auto distance = leave::straight_exit_distance(field_, area, self, direction,
-                                                          clearance_, kStraightRange);
+      const auto distance =
+          leave::straight_exit_distance(field_, area, self, direction, clearance_, kStraightRange);
       if (!distance || *distance <= 0.0) continue;
       const double heading = direction > 0 ? self.theta : self.theta + std::numbers::pi;
       const double room = csf::skills::ball_play::room_ahead(field_, self.position(), heading,
@@ -208,9 +278,8 @@ class LeavePenaltyArea final : public csf::Skill {
       if (!best || *distance < std::abs(*best)) best = direction * *distance;
     }
     if (!best) return std::nullopt;
-    const double speed =
-        std::clamp(kStraightMinSpeed + kStraightGain * std::abs(*best), kStraightMinSpeed,
-                   max_speed_);
+    const double speed = std::clamp(kStraightMinSpeed + kStraightGain * std::abs(*best),
+                                    kStraightMinSpeed, max_speed_);
     const Eigen::Vector2d axis(std::cos(self.theta), std::sin(self.theta));
     return StraightWay{*best >= 0 ? speed : -speed, self.position() + *best * axis};
   }
@@ -235,6 +304,7 @@ class LeavePenaltyArea final : public csf::Skill {
   double clearance_ = 0.46;
   double max_speed_ = 0.8;
   bool straight_ = false;  // leaving straight along the axis (straight_exit)
+  bool stepping_ = false;  // pinned just over the line: stepping out (step_out)
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
   struct Anchor {

@@ -14,6 +14,7 @@
 #include <csf/model/role.hpp>
 #include <csf/model/team_message.hpp>
 #include <csf/sim/field.hpp>
+#include <csf/skills/field_scene.hpp>
 #include <csf/skills/test/scripted_world.hpp>
 #include <csf/testing/harness.hpp>
 
@@ -188,6 +189,36 @@ TEST(LeavePenaltyArea, PinnedWithATeammateBehindItDrivesForwards) {
   }
   EXPECT_NEAR(commands[8].v, 0.3, 1e-12);
   EXPECT_EQ(commands[8].omega, 0.0);
+}
+
+TEST(LeavePenaltyArea, PinnedWithItsBodyJustOverTheLineItTurnsOutAndHolds) {
+  // On the front line of the own area facing -y, 5 degrees off: a corner is 1.4 cm in the area
+  // (the referee's rectangle). Rushers all round keep it where it is. A 5-degree turn takes
+  // the body out; a way round would first turn it in.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  const Pose2D pinned{-3.285, 0.91, -85.0 * kPi / 180.0};
+  const std::vector<Pose2D> crowd{{-2.77, 1.05, kPi}, {-2.61, 0.64, kPi}, {-3.3, 0.4, kPi / 2}};
+  const csf::skills::Body body;
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(End::own);
+  ASSERT_TRUE(csf::skills::body_overlaps(pinned, body, area));
+  MotionCommand c;
+  for (int k = 0; k < 12; ++k) {  // pinned: commanded, it does not move
+    skill.put(world_of(pinned, 2, {}, crowd));
+    skill.tick();
+    c = skill.get<MotionCommand>();
+  }
+  EXPECT_EQ(c.v, 0.0);  // the least motion out: a turn clockwise, to -90 degrees
+  EXPECT_LT(c.omega, 0.0);
+  const Pose2D turned{-3.285, 0.91, -kPi / 2};
+  ASSERT_FALSE(csf::skills::body_overlaps(turned, body, area));
+  for (int k = 0; k < 5; ++k) {  // out: it holds there
+    skill.put(world_of(turned, 2, {}, crowd));
+    skill.tick();
+    EXPECT_EQ(skill.get<MotionCommand>().v, 0.0);
+    EXPECT_EQ(skill.get<MotionCommand>().omega, 0.0);
+  }
 }
 
 TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {

@@ -2,9 +2,11 @@
 // What the skills plan around, built from the field (walls, goal walls, poles of the rules
 // variant) and the player's world model (the other robots as discs). Shared by every skill that
 // follows a path (GoToPos, GoToBall, LeavePenaltyArea, ...).
+#include <array>
 #include <csf/model/world_model.hpp>
 #include <csf/planning/scene.hpp>
 #include <csf/sim/field.hpp>
+#include <csf/skills/body.hpp>
 #include <set>
 
 namespace csf::skills {
@@ -41,5 +43,12 @@ sim::Rect penalty_area_keep_out(const sim::Field& field, sim::End end, double fr
 /// in front (GoToPos and GoToBall through NavigationRequest::keep_out, GetBall and
 /// BumpShootDefense by their own geometry).
 sim::Rect own_keep_out_area(const sim::Field& field);
+
+/// The corners of `body` standing at `pose` (its length along the heading).
+std::array<Eigen::Vector2d, 4> body_corners(const model::Pose2D& pose, const Body& body);
+
+/// Whether `body` at `pose` overlaps `area`, as the referee judges a robot in a penalty area:
+/// any part of the rectangle (csf::sim::Referee; the flippers do not count).
+bool body_overlaps(const model::Pose2D& pose, const Body& body, const sim::Rect& area);
 
 }  // namespace csf::skills
