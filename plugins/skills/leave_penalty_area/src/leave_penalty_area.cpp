@@ -10,7 +10,8 @@
 // where it cannot turn, or wedged between its keeper and a teammate — it drives straight along
 // its axis, the way with more room, for kBackOffTime, then plans again (match logs: field players
 // stood still like that for 1-22 s until the referee counted a violation); pinned with the body
-// only just over the line, it turns or moves the least that takes it out, and holds there.
+// only just over the line, it turns or moves the least that takes it out, and holds there (a
+// step that gets nowhere gives way to the other kind).
 // Outside every area it stands (docs/skills_approach.md).
 #include <algorithm>
 #include <cmath>
@@ -121,9 +122,20 @@ class LeavePenaltyArea final : public csf::Skill {
     if (stepping_) {
       // Stepped out when pinned: hold there while the body stays out (a way round would turn
       // it back in); step again if it is pushed back in.
-      if (!csf::skills::body_overlaps(world.self.pose(), csf::skills::Body{}, area)) return;
-      if (const auto step = step_out(world.self.pose(), area)) {
-        command = *step;
+      if (!csf::skills::body_overlaps(world.self.pose(), csf::skills::Body{}, area)) {
+        last_moving_ = false;
+        return;
+      }
+      // The step gets nowhere (a robot right beside the corner that must swing out, or right
+      // ahead): the other kind of step instead. Match logs: a turn of a few degrees, blocked
+      // by a teammate 2 cm in front, was tried for 4 s where a 1.3 cm move would have done.
+      if (pinned(world.self.pose(), now)) {
+        step_avoid_ = step_kind_;
+        anchor_.reset();
+      }
+      if (const auto step = step_out(world.self.pose(), area, step_avoid_)) {
+        command = step->command;
+        step_kind_ = step->kind;
         last_moving_ = true;
         return;
       }
@@ -135,9 +147,11 @@ class LeavePenaltyArea final : public csf::Skill {
     }
     if (pinned(world.self.pose(), now)) {
       // Only just over the line: out with the least motion, which a crowd often still allows.
-      if (const auto step = step_out(world.self.pose(), area)) {
+      if (const auto step = step_out(world.self.pose(), area, std::nullopt)) {
         stepping_ = true;
-        command = *step;
+        command = step->command;
+        step_kind_ = step->kind;
+        step_avoid_.reset();
         anchor_.reset();
         last_moving_ = true;
         return;
@@ -189,6 +203,7 @@ class LeavePenaltyArea final : public csf::Skill {
   void forget() {
     straight_ = false;
     stepping_ = false;
+    step_avoid_.reset();
     exit_.reset();
     exit_end_.reset();
     if (navigator_) navigator_->reset();
@@ -212,50 +227,64 @@ class LeavePenaltyArea final : public csf::Skill {
     return csf::seconds(now - anchor_->since) >= kStuckTime;
   }
 
-  // The speed (signed: backwards < 0) that takes the robot out of `area` straight along its
-  // axis, if that way is short and free: a differential drive then leaves without turning.
-  // Match logs: it planned round teammates standing just outside the line, to an exit a metre
-  // away, and the referee counted a violation on the way.
+  enum class StepKind { turn, move };
+  struct Step {
+    csf::model::MotionCommand command;
+    StepKind kind = StepKind::turn;
+  };
+
   // The least motion that takes the body (its rectangle, as the referee sees it) out of `area`
   // when it is only just in: the referee times an uninterrupted stay, and a robot pinned on the
   // line can often still turn a little or move a hand's breadth (match logs: 9 of 22
   // violations had the body that close to outside in their last 5 s, and a planned way out
-  // first turned it deeper in). Nothing if the body is out, or deeper in than that.
-  std::optional<csf::model::MotionCommand> step_out(const csf::model::Pose2D& self,
-                                                    const csf::sim::Rect& area) const {
+  // first turned it deeper in). The quickest turn or move; one of kind `avoid` only if no
+  // step of the other kind gets out. Nothing if the body is out, or deeper in than that.
+  std::optional<Step> step_out(const csf::model::Pose2D& self, const csf::sim::Rect& area,
+                               std::optional<StepKind> avoid) const {
     const csf::skills::Body body;
     if (!csf::skills::body_overlaps(self, body, area)) return std::nullopt;
     const csf::sim::Rect playing = field_.playing_area();
-    std::optional<csf::model::MotionCommand> best;
+    std::optional<Step> best, best_avoided;
     double best_time = std::numeric_limits<double>::infinity();
+    double avoided_time = best_time;
+    const auto offer = [&](StepKind kind, double time, const csf::model::MotionCommand& command) {
+      std::optional<Step>& slot = kind == avoid ? best_avoided : best;
+      double& slot_time = kind == avoid ? avoided_time : best_time;
+      if (time < slot_time) {
+        slot = Step{command, kind};
+        slot_time = time;
+      }
+    };
     constexpr int kSteps = 4;
     for (int k = 1; k <= kSteps; ++k) {
       for (const double sign : {1.0, -1.0}) {
         const double turn = sign * kStepTurn * k / kSteps;
         csf::model::Pose2D turned = self;
         turned.theta += turn;
-        if (std::abs(turn) / kStepOmega < best_time &&
-            !csf::skills::body_overlaps(turned, body, area)) {
-          best_time = std::abs(turn) / kStepOmega;
-          best = csf::model::MotionCommand{};
-          best->omega = sign * kStepOmega;
+        if (!csf::skills::body_overlaps(turned, body, area)) {
+          csf::model::MotionCommand command;
+          command.omega = sign * kStepOmega;
+          offer(StepKind::turn, std::abs(turn) / kStepOmega, command);
         }
         const double move = sign * kStepMove * k / kSteps;
         csf::model::Pose2D moved = self;
         moved.x += move * std::cos(self.theta);
         moved.y += move * std::sin(self.theta);
-        if (std::abs(move) / kStepSpeed < best_time &&
-            playing.contains(moved.position(), -body.width / 2) &&
+        if (playing.contains(moved.position(), -body.width / 2) &&
             !csf::skills::body_overlaps(moved, body, area)) {
-          best_time = std::abs(move) / kStepSpeed;
-          best = csf::model::MotionCommand{};
-          best->v = sign * kStepSpeed;
+          csf::model::MotionCommand command;
+          command.v = sign * kStepSpeed;
+          offer(StepKind::move, std::abs(move) / kStepSpeed, command);
         }
       }
     }
-    return best;
+    return best ? best : best_avoided;
   }
 
+  // The speed (signed: backwards < 0) that takes the robot out of `area` straight along its
+  // axis, if that way is short and free: a differential drive then leaves without turning.
+  // Match logs: it planned round teammates standing just outside the line, to an exit a metre
+  // away, and the referee counted a violation on the way.
   struct StraightWay {
     double speed = 0.0;  // m/s, < 0 backwards
     Eigen::Vector2d end = Eigen::Vector2d::Zero();
@@ -285,14 +314,28 @@ class LeavePenaltyArea final : public csf::Skill {
   }
 
   // +1 if the robot has at least as much room driving straight forwards as backwards, else -1:
-  // room until its centre meets the border or its circle another robot's.
+  // room until its centre meets the border or its body another robot's circle. Driving along
+  // its axis, the body reaches half its width to the side, not its circumscribed circle: a
+  // robot beside it, whose circle overlaps its own, leaves the way free (match logs: pinned
+  // between a teammate beside its back and a rusher pressed against its front, it found no
+  // room either way and drove into the rusher for 4 s while the way back was open).
   double back_off_sign(const csf::model::WorldModel& world) const {
     const csf::model::Pose2D self = world.self.pose();
-    const double r = csf::skills::Body{}.radius();
+    const double half_width = csf::skills::Body{}.width / 2;
     const std::vector<csf::fields::Disc> robots =
         csf::skills::ball_play::situation_of(world).robots();
     const auto room = [&](double heading) {
-      return csf::skills::ball_play::room_ahead(field_, self.position(), heading, robots, r,
+      // A robot pressed against it (circles overlapping) on the side the way leads away from
+      // is not in the way, though room_ahead counts every disc it starts in as blocking.
+      const Eigen::Vector2d way(std::cos(heading), std::sin(heading));
+      std::vector<csf::fields::Disc> ahead;
+      for (const csf::fields::Disc& d : robots) {
+        const Eigen::Vector2d to_centre = d.centre - self.position();
+        if (to_centre.norm() > d.radius + half_width || to_centre.dot(way) > 0.0) {
+          ahead.push_back(d);
+        }
+      }
+      return csf::skills::ball_play::room_ahead(field_, self.position(), heading, ahead, half_width,
                                                 kRoomRange);
     };
     return room(self.theta) >= room(self.theta + std::numbers::pi) ? 1.0 : -1.0;
@@ -303,8 +346,10 @@ class LeavePenaltyArea final : public csf::Skill {
   std::optional<csf::planning::PathPlanner> planner_;
   double clearance_ = 0.46;
   double max_speed_ = 0.8;
-  bool straight_ = false;  // leaving straight along the axis (straight_exit)
-  bool stepping_ = false;  // pinned just over the line: stepping out (step_out)
+  bool straight_ = false;                // leaving straight along the axis (straight_exit)
+  bool stepping_ = false;                // pinned just over the line: stepping out (step_out)
+  StepKind step_kind_ = StepKind::turn;  // the kind of the last step
+  std::optional<StepKind> step_avoid_;   // the kind of step that got nowhere
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
   struct Anchor {

@@ -221,6 +221,66 @@ TEST(LeavePenaltyArea, PinnedWithItsBodyJustOverTheLineItTurnsOutAndHolds) {
   }
 }
 
+TEST(LeavePenaltyArea, PinnedByARusherPressedAgainstItsFrontItBacksAway) {
+  // From a match: in the own area facing +x, a rusher pressed against its front (the circles
+  // overlap), a teammate beside its back, rushers beyond. Pinned, it backs off: the teammate
+  // is beside the way back, not on it, and the rusher it overlaps lies ahead, not behind.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::strategic);
+  const Pose2D pose{-3.815, 1.648, 0.036};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.101, 0.685, -0.636}, 1}, {{-4.027, 2.154, -0.391}, 2}, {{-2.132, 0.437, 1.919}, 4}};
+  const std::vector<Pose2D> rushers{{-3.351, 1.824, -3.108},
+                                    {-2.894, 2.266, -3.116},
+                                    {-2.880, 1.825, -3.113},
+                                    {-3.368, 2.270, -3.141}};
+  std::vector<MotionCommand> commands;
+  for (int k = 0; k < 12; ++k) {  // pinned throughout
+    skill.put(world_of(pose, 3, mates, rushers));
+    skill.tick();
+    commands.push_back(skill.get<MotionCommand>());
+  }
+  EXPECT_NEAR(commands[8].v, -0.3, 1e-12);
+  EXPECT_EQ(commands[8].omega, 0.0);
+}
+
+TEST(LeavePenaltyArea, AStepOutThatGetsNowhereGivesWayToTheOtherKind) {
+  // From a match: facing +x with its back corner 1.3 cm in the own area, a teammate 2 cm in
+  // front of it. The quickest step out, a turn of a few degrees, swings a front corner into
+  // the teammate and gets nowhere; a move forwards of 1.3 cm does it. In this test the robot
+  // cannot turn at all.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  Pose2D pose{-3.268, 1.195, 0.085};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.106, 0.849, -1.475}, 1}, {{-0.702, 0.639, 2.819}, 3}, {{-2.810, 1.285, 1.723}, 4}};
+  const std::vector<Pose2D> rushers{{-3.780, 2.124, -3.120},
+                                    {-3.311, 2.086, -3.126},
+                                    {-4.251, 2.191, -3.116},
+                                    {-4.250, 1.751, -3.118}};
+  const csf::skills::Body body;
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(End::own);
+  ASSERT_TRUE(csf::skills::body_overlaps(pose, body, area));
+  bool turned_first = false;
+  int out_after = -1;
+  for (int k = 0; k < 40; ++k) {
+    skill.put(world_of(pose, 2, mates, rushers));
+    skill.tick();
+    MotionCommand c = skill.get<MotionCommand>();
+    if (k == 8) turned_first = c.v == 0.0 && c.omega != 0.0;  // the first step: a turn
+    c.omega = 0.0;                                            // it cannot turn
+    c.v = std::min(c.v, 0.02 / kPeriod);  // nor move more than 2 cm forwards: the teammate
+    pose = drive(pose, c, kPeriod);
+    if (out_after < 0 && !csf::skills::body_overlaps(pose, body, area)) out_after = k;
+  }
+  EXPECT_TRUE(turned_first);
+  EXPECT_GT(out_after, 8);
+  EXPECT_LT(out_after, 25);  // the turn given up after 0.8 s without progress
+  EXPECT_FALSE(csf::skills::body_overlaps(pose, body, area));  // and it holds there
+}
+
 TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {
   // Just inside the own area, facing the own goal: the way out is 0.6 m behind it. Pinned by
   // opponents a robot often cannot turn (match logs), so it backs out without turning round.
