@@ -281,6 +281,67 @@ TEST(LeavePenaltyArea, AStepOutThatGetsNowhereGivesWayToTheOtherKind) {
   EXPECT_FALSE(csf::skills::body_overlaps(pose, body, area));  // and it holds there
 }
 
+// Distance from `p` to the body of a robot at `pose` (0 inside).
+double distance_to_body(const Pose2D& pose, const Eigen::Vector2d& p) {
+  const csf::skills::Body body;
+  const Eigen::Vector2d d = p - pose.position();
+  const double along = d.x() * std::cos(pose.theta) + d.y() * std::sin(pose.theta);
+  const double beside = -d.x() * std::sin(pose.theta) + d.y() * std::cos(pose.theta);
+  return std::hypot(std::max(0.0, std::abs(along) - body.length / 2),
+                    std::max(0.0, std::abs(beside) - body.width / 2));
+}
+
+TEST(LeavePenaltyArea, InACrowdItTurnsToAStraightLineOutAndDrivesIt) {
+  // From a match: 10 cm in the own area, four rushers 0.51-0.76 m round it, its keeper behind.
+  // The planner drops the robots whose circles overlap its own and plans through them; it
+  // pushed against them for 7 s. A straight line out with room for its body is there: turn on
+  // the spot, then back along it.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  Pose2D pose{-3.365, 1.247, -1.949};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.113, 0.668, -1.571}, 1}, {{-1.727, 0.235, 2.918}, 2}, {{-2.841, 0.396, 2.369}, 4}};
+  const std::vector<Pose2D> rushers{{-2.997, 0.889, -2.334},
+                                    {-3.736, 1.707, -2.288},
+                                    {-3.327, 0.553, -2.323},
+                                    {-4.108, 1.409, -2.287}};
+  std::vector<Eigen::Vector2d> others;
+  for (const auto& m : mates) others.push_back(m.pose.position());
+  for (const auto& r : rushers) others.push_back(r.position());
+  std::vector<double> nearest;
+  for (const auto& o : others) nearest.push_back(distance_to_body(pose, o));
+  const csf::sim::Field field = csf::sim::Field::rules_2001();
+  double left_after = -1.0;
+  int announced = 0;
+  for (int k = 0; k < 30; ++k) {
+    skill.put(world_of(pose, 3, mates, rushers));
+    skill.tick();
+    if (!skill.get<SkillOutbox>().messages.empty()) ++announced;
+    const MotionCommand c = skill.get<MotionCommand>();
+    // In the area: turning on the spot, or driving with at most the small correction of a
+    // straight line (out, it drives on to its exit point clear by the margin).
+    if (in_area(field, End::own, pose)) {
+      EXPECT_TRUE(c.v == 0.0 || std::abs(c.omega) <= 0.45) << "cycle " << k;
+    }
+    pose = drive(pose, c, kPeriod);
+    for (std::size_t i = 0; i < others.size(); ++i) {
+      nearest[i] = std::min(nearest[i], distance_to_body(pose, others[i]));
+    }
+    if (left_after < 0 && !in_area(field, End::own, pose)) left_after = (k + 1) * kPeriod;
+  }
+  EXPECT_GT(left_after, 0.0);
+  EXPECT_LT(left_after, 2.0);
+  EXPECT_FALSE(in_area(field, End::own, pose));
+  EXPECT_GT(announced, 5);  // the line, announced as its path
+  // It drove into no one: every robot stays at least its circle (0.31 m) from the body, or as
+  // far as it was at the start if it was closer.
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    const double start = distance_to_body({-3.365, 1.247, -1.949}, others[i]);
+    EXPECT_GE(nearest[i], std::min(start, 0.31) - 0.01) << "robot " << i;
+  }
+}
+
 TEST(LeavePenaltyArea, FacingTheGoalItBacksOutToAnExitBehindIt) {
   // Just inside the own area, facing the own goal: the way out is 0.6 m behind it. Pinned by
   // opponents a robot often cannot turn (match logs), so it backs out without turning round.
