@@ -67,16 +67,16 @@ constexpr double kStraightSlack = 0.05;    // m
 constexpr double kStraightMinSpeed = 0.2;  // m/s
 constexpr double kStraightGain = 1.5;      // 1/s
 
-// Otherwise, in a crowd, turn on the spot to a straight line out (every kEscapeStep round) that
+// Otherwise, in a crowd, turn on the spot to a straight line out (kEscapeDirections round) that
 // takes its circle kEscapeMargin clear of the area within kEscapeRange and has the room for its
 // body, then drive along it, forwards or backwards, whichever needs the smaller turn.
-constexpr double kEscapeStep = std::numbers::pi / 12;  // rad
-constexpr double kEscapeRange = 1.0;                   // m
-constexpr double kEscapeMargin = 0.05;                 // m
-constexpr double kEscapeOmega = 2.0;                   // rad/s, at most while turning to it
-constexpr double kEscapeAligned = 0.15;                // rad: drive once this close
-constexpr double kEscapeTurnGain = 3.0;                // 1/s
-constexpr double kEscapeHysteresis = 0.5;              // s: the line under way counts as quicker
+constexpr int kEscapeDirections = 24;      // every 15 degrees
+constexpr double kEscapeRange = 1.0;       // m
+constexpr double kEscapeMargin = 0.05;     // m
+constexpr double kEscapeOmega = 2.0;       // rad/s, at most while turning to it
+constexpr double kEscapeAligned = 0.15;    // rad: drive once this close
+constexpr double kEscapeTurnGain = 3.0;    // 1/s
+constexpr double kEscapeHysteresis = 0.5;  // s: the line under way counts as quicker
 
 class LeavePenaltyArea final : public csf::Skill {
  public:
@@ -205,8 +205,7 @@ class LeavePenaltyArea final : public csf::Skill {
         const double error = csf::model::normalize_angle(facing - world.self.pose().theta);
         command.omega = std::clamp(kEscapeTurnGain * error, -kEscapeOmega, kEscapeOmega);
         if (std::abs(error) <= kEscapeAligned) {
-          const double speed = std::clamp(kStraightMinSpeed + kStraightGain * line->distance,
-                                          kStraightMinSpeed, max_speed_);
+          const double speed = straight_speed(line->distance);
           command.v = line->forwards ? speed : -speed;
         }
         last_moving_ = true;
@@ -340,10 +339,15 @@ class LeavePenaltyArea final : public csf::Skill {
       if (!best || *distance < std::abs(*best)) best = direction * *distance;
     }
     if (!best) return std::nullopt;
-    const double speed = std::clamp(kStraightMinSpeed + kStraightGain * std::abs(*best),
-                                    kStraightMinSpeed, max_speed_);
+    const double speed = straight_speed(std::abs(*best));
     const Eigen::Vector2d axis(std::cos(self.theta), std::sin(self.theta));
     return StraightWay{*best >= 0 ? speed : -speed, self.position() + *best * axis};
+  }
+
+  // The speed of a straight drive with `distance` left: kStraightMinSpeed and more, faster the
+  // farther, at most max_speed.
+  double straight_speed(double distance) const {
+    return std::clamp(kStraightMinSpeed + kStraightGain * distance, kStraightMinSpeed, max_speed_);
   }
 
   // +1 if the robot has at least as much room driving straight forwards as backwards, else -1.
@@ -422,8 +426,8 @@ class LeavePenaltyArea final : public csf::Skill {
         csf::skills::ball_play::situation_of(world).robots();
     std::optional<EscapeLine> best;
     double best_time = std::numeric_limits<double>::infinity();
-    const int steps = static_cast<int>(std::round(2 * std::numbers::pi / kEscapeStep));
-    for (int k = 0; k < steps; ++k) {
+    constexpr double kEscapeStep = 2 * std::numbers::pi / kEscapeDirections;
+    for (int k = 0; k < kEscapeDirections; ++k) {
       const double heading = csf::model::normalize_angle(k * kEscapeStep);
       const csf::model::Pose2D along{self.x, self.y, heading};
       const auto distance =
