@@ -1,6 +1,7 @@
 // Exit points of the penalty areas (exit_point.hpp).
 #include "exit_point.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -61,15 +62,24 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
   return best_free ? best_free : best_any;
 }
 
+double wall_clearance(const sim::Field& field, const model::Pose2D& pose, const Body& body) {
+  const double c = std::abs(std::cos(pose.theta)), s = std::abs(std::sin(pose.theta));
+  const double half_x = body.length / 2 * c + body.width / 2 * s;
+  const double half_y = body.length / 2 * s + body.width / 2 * c;
+  const sim::Rect playing = field.playing_area();
+  return std::min({pose.x - playing.x_min - half_x, playing.x_max - pose.x - half_x,
+                   pose.y - playing.y_min - half_y, playing.y_max - pose.y - half_y});
+}
+
 std::optional<double> straight_exit_distance(const sim::Field& field, const sim::Rect& area,
                                              const model::Pose2D& pose, double direction,
-                                             double reach, double range) {
+                                             double reach, double range, const Body& body) {
   constexpr double kStep = 0.02;  // m
   const Eigen::Vector2d axis(direction * std::cos(pose.theta), direction * std::sin(pose.theta));
-  const sim::Rect playing = field.playing_area();
+  const double least = std::min(kWallGap, wall_clearance(field, pose, body)) - 1e-9;
   for (double s = 0.0; s <= range; s += kStep) {
     const Eigen::Vector2d p = pose.position() + s * axis;
-    if (!playing.contains(p, -reach)) return std::nullopt;
+    if (wall_clearance(field, {p.x(), p.y(), pose.theta}, body) < least) return std::nullopt;
     if (!area.contains(p, reach)) return s;
   }
   return std::nullopt;

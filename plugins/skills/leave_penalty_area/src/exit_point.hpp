@@ -8,8 +8,12 @@
 #include <csf/planning/planner.hpp>
 #include <csf/planning/scene.hpp>
 #include <csf/sim/field.hpp>
+#include <csf/skills/body.hpp>
 
 namespace csf::skills::leave_penalty_area {
+
+/// The gap a straight way out keeps between the body and the walls.
+constexpr double kWallGap = 0.02;  // m
 
 /// The penalty area any part of a robot at `position` with circumscribed radius `reach` is in.
 std::optional<sim::End> penalty_area_at(const sim::Field& field, const Eigen::Vector2d& position,
@@ -24,12 +28,19 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
                                           const planning::PathPlanner& planner,
                                           const planning::Scene& scene);
 
-/// How far a robot at `pose` with circumscribed radius `reach` drives straight along its axis
-/// (`direction` +1 forwards, -1 backwards) until its circle is out of `area`, its centre then
-/// at least `reach` inside the playing area; none if that takes more than `range` or the way
-/// first leaves the playing area (into a wall or the goal).
+/// How far a robot at `pose` drives straight along its axis (`direction` +1 forwards, -1
+/// backwards) until a circle of radius `reach` round its centre is out of `area`; none if that
+/// takes more than `range` or the way first takes its body (turned along the way) within
+/// kWallGap of the playing area's border (a wall or the goal) - closer than it already is.
+/// The body, not its circle: driving along the end wall a robot stays half its width from it
+/// (match logs: in the corner by the opponent goal line, with the way out along the wall free,
+/// no line out was found and it stood 5 s).
 std::optional<double> straight_exit_distance(const sim::Field& field, const sim::Rect& area,
                                              const model::Pose2D& pose, double direction,
-                                             double reach, double range);
+                                             double reach, double range, const Body& body = {});
+
+/// How far the body at `pose` is inside the playing area's border (negative: over it), to the
+/// nearest side.
+double wall_clearance(const sim::Field& field, const model::Pose2D& pose, const Body& body = {});
 
 }  // namespace csf::skills::leave_penalty_area

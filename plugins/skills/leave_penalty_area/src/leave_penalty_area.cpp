@@ -59,6 +59,8 @@ constexpr double kStepTurn = 20.0 * std::numbers::pi / 180.0;  // rad
 constexpr double kStepMove = 0.15;                             // m
 constexpr double kStepOmega = 2.0;                             // rad/s
 constexpr double kStepSpeed = 0.3;                             // m/s
+// Where neither kind of step got out, no step is tried again within this distance.
+constexpr double kStepRetryDistance = 0.1;  // m
 
 // Straight out along its axis when that is at most kStraightRange and free of robots, with
 // kStraightSlack to spare; at kStraightMinSpeed and more, faster the farther.
@@ -141,17 +143,30 @@ class LeavePenaltyArea final : public csf::Skill {
       // The step gets nowhere (a robot right beside the corner that must swing out, or right
       // ahead): the other kind of step instead. Match logs: a turn of a few degrees, blocked
       // by a teammate 2 cm in front, was tried for 4 s where a 1.3 cm move would have done.
+      // When that gets nowhere too, or there is none, it gives up stepping from this spot and
+      // backs off (match logs: it backed 5 s into a rusher pressed against its back, with
+      // the way ahead free).
+      bool steps_failed = false;
       if (pinned(world.self.pose(), now)) {
+        steps_failed = step_avoid_.has_value();
         step_avoid_ = step_kind_;
         anchor_.reset();
       }
-      if (const auto step = step_out(world.self.pose(), area, step_avoid_)) {
+      const auto step =
+          steps_failed ? std::nullopt : step_out(world.self.pose(), area, step_avoid_);
+      if (step && step->kind != step_avoid_) {
         command = step->command;
         step_kind_ = step->kind;
         last_moving_ = true;
         return;
       }
       stepping_ = false;
+      step_avoid_.reset();
+      if (steps_failed || step) {
+        no_step_from_ = position;
+        start_back_off(world, now, command);
+        return;
+      }
     }
     if (back_off_until_ && now < *back_off_until_) {
       command.v = back_off_v_;
@@ -159,7 +174,11 @@ class LeavePenaltyArea final : public csf::Skill {
     }
     if (pinned(world.self.pose(), now)) {
       // Only just over the line: out with the least motion, which a crowd often still allows.
-      if (const auto step = step_out(world.self.pose(), area, std::nullopt)) {
+      const bool stepped_here =
+          no_step_from_ && (position - *no_step_from_).norm() < kStepRetryDistance;
+      const auto step =
+          stepped_here ? std::nullopt : step_out(world.self.pose(), area, std::nullopt);
+      if (step) {
         stepping_ = true;
         command = step->command;
         step_kind_ = step->kind;
@@ -170,11 +189,7 @@ class LeavePenaltyArea final : public csf::Skill {
       }
       // Straight along its axis, the way with more room: often the only way a pinned
       // differential drive can move at all.
-      back_off_v_ = kBackOffSpeed * back_off_sign(world);
-      back_off_until_ = now + csf::from_seconds(kBackOffTime);
-      navigator_->reset();
-      anchor_.reset();
-      command.v = back_off_v_;
+      start_back_off(world, now, command);
       return;
     }
 
@@ -235,6 +250,7 @@ class LeavePenaltyArea final : public csf::Skill {
     straight_ = false;
     stepping_ = false;
     step_avoid_.reset();
+    no_step_from_.reset();
     escape_heading_.reset();
     exit_.reset();
     exit_end_.reset();
@@ -242,6 +258,16 @@ class LeavePenaltyArea final : public csf::Skill {
     anchor_.reset();
     back_off_until_.reset();
     last_moving_ = false;
+  }
+
+  // Pinned: straight along its axis for kBackOffTime, the way with more room.
+  void start_back_off(const csf::model::WorldModel& world, csf::TimePoint now,
+                      csf::model::MotionCommand& command) {
+    back_off_v_ = kBackOffSpeed * back_off_sign(world);
+    back_off_until_ = now + csf::from_seconds(kBackOffTime);
+    navigator_->reset();
+    anchor_.reset();
+    command.v = back_off_v_;
   }
 
   // Whether the robot has been told to move for kStuckTime and stayed where that began (within
@@ -437,6 +463,7 @@ class LeavePenaltyArea final : public csf::Skill {
       const double turn_forwards = std::abs(csf::model::normalize_angle(heading - self.theta));
       const double turn_backwards = std::numbers::pi - turn_forwards;
       const bool forwards = turn_forwards <= turn_backwards;
+      if (!turn_clear_of_walls(self, forwards ? heading : heading + std::numbers::pi)) continue;
       double time =
           std::min(turn_forwards, turn_backwards) / kEscapeOmega + *distance / kStraightMinSpeed;
       const bool current =
@@ -449,6 +476,20 @@ class LeavePenaltyArea final : public csf::Skill {
       }
     }
     return best;
+  }
+
+  // Whether turning on the spot from `self` to `facing` (the shorter way) keeps the body off
+  // the walls: kWallGap from them, or no closer than it already is. Pressed into the corner by
+  // the goal line, one way of turning swings a corner into the end wall.
+  bool turn_clear_of_walls(const csf::model::Pose2D& self, double facing) const {
+    constexpr int kTurnSamples = 12;
+    const double least = std::min(leave::kWallGap, leave::wall_clearance(field_, self)) - 1e-9;
+    const double turn = csf::model::normalize_angle(facing - self.theta);
+    for (int k = 1; k <= kTurnSamples; ++k) {
+      const csf::model::Pose2D turned{self.x, self.y, self.theta + turn * k / kTurnSamples};
+      if (leave::wall_clearance(field_, turned) < least) return false;
+    }
+    return true;
   }
 
   // Announces the straight way from `from` to `to` as the player's path.
@@ -469,6 +510,7 @@ class LeavePenaltyArea final : public csf::Skill {
   bool stepping_ = false;                // pinned just over the line: stepping out (step_out)
   StepKind step_kind_ = StepKind::turn;  // the kind of the last step
   std::optional<StepKind> step_avoid_;   // the kind of step that got nowhere
+  std::optional<Eigen::Vector2d> no_step_from_;  // where neither kind of step got anywhere
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
   std::optional<double> escape_heading_;  // rad, the escape line under way

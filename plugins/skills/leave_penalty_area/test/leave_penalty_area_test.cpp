@@ -281,6 +281,90 @@ TEST(LeavePenaltyArea, AStepOutThatGetsNowhereGivesWayToTheOtherKind) {
   EXPECT_FALSE(csf::skills::body_overlaps(pose, body, area));  // and it holds there
 }
 
+TEST(LeavePenaltyArea, WhenNeitherKindOfStepGetsOutItGivesUpSteppingAndDrivesTheOtherWay) {
+  // From a match: a back corner of the body just in the own area by its corner, rushers pressed
+  // against its back and its side. Every step out (a turn, or backing a few centimetres) gets
+  // nowhere; it backed into the rusher for 5 s until the referee counted 10 s. In this test
+  // the robot can neither turn nor back; forwards the way is free.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  Pose2D pose{-3.702, -1.738, 0.625};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.094, -0.682, -0.805}, 1}, {{-2.157, -0.240, -3.032}, 2}, {{-2.394, -1.326, -1.258}, 4}};
+  const std::vector<Pose2D> rushers{{-3.818, -2.270, 3.139},
+                                    {-4.191, -1.510, 2.724},
+                                    {-3.349, -2.270, 3.140},
+                                    {-4.271, -2.036, 1.565}};
+  const csf::skills::Body body;
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(End::own);
+  ASSERT_TRUE(csf::skills::body_overlaps(pose, body, area));
+  std::vector<MotionCommand> commands;
+  int out_after = -1;
+  for (int k = 0; k < 80; ++k) {
+    skill.put(world_of(pose, 3, mates, rushers));
+    skill.tick();
+    MotionCommand c = skill.get<MotionCommand>();
+    commands.push_back(c);
+    c.omega = 0.0;             // it cannot turn
+    c.v = std::max(c.v, 0.0);  // nor back
+    pose = drive(pose, c, kPeriod);
+    if (out_after < 0 && !csf::skills::body_overlaps(pose, body, area)) out_after = k;
+  }
+  // Pinned while turning to a line out (0.8 s), it steps back (0.8 s), then gives up
+  // stepping and drives forwards, the way with room.
+  EXPECT_LT(commands[10].v, 0.0);
+  EXPECT_GT(commands[17].v, 0.0);
+  EXPECT_GT(out_after, 17);
+  EXPECT_FALSE(csf::skills::body_overlaps(pose, body, area));  // out, and it stays out
+}
+
+// Whether the body of a robot at `pose` is within the playing area (not into a wall).
+bool body_on_field(const Pose2D& pose) {
+  const csf::skills::Body body;
+  const csf::sim::Rect playing = csf::sim::Field::rules_2001().playing_area();
+  for (const double along : {-body.length / 2, body.length / 2}) {
+    for (const double beside : {-body.width / 2, body.width / 2}) {
+      const Eigen::Vector2d corner =
+          pose.position() + along * Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta)) +
+          beside * Eigen::Vector2d(-std::sin(pose.theta), std::cos(pose.theta));
+      if (!playing.contains(corner)) return false;
+    }
+  }
+  return true;
+}
+
+TEST(LeavePenaltyArea, InTheCornerByTheGoalLineItTurnsAlongTheWallAndBacksOut) {
+  // From a match: in the opponent area by the goal line, a rear corner 2 cm from the end wall,
+  // facing into the area; the ball in the goal, rushers in front. The way out is along the
+  // wall (-y): a line that passes 9 cm from the wall, which its circle would not. It stood 5 s,
+  // turning into the wall and backing against it. Here the wall stops it as in the simulator.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  Pose2D pose{4.200, -1.284, 1.971};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.105, -0.048, -1.571}, 1}, {{1.425, -0.333, -0.200}, 3}, {{3.102, 0.067, 0.744}, 4}};
+  const std::vector<Pose2D> rushers{{3.214, -0.638, -0.565},
+                                    {3.824, -0.714, -1.866},
+                                    {4.327, -0.516, -1.538},
+                                    {4.765, -0.519, 1.594}};
+  ASSERT_TRUE(body_on_field(pose));
+  const csf::skills::Body body;
+  const csf::sim::Rect area = csf::sim::Field::rules_2001().penalty_area(End::opponent);
+  int out_after = -1;
+  for (int k = 0; k < 40; ++k) {
+    skill.put(world_of(pose, 2, mates, rushers, Eigen::Vector2d(4.52, -0.885)));
+    skill.tick();
+    const Pose2D next = drive(pose, skill.get<MotionCommand>(), kPeriod);
+    if (body_on_field(next)) pose = next;  // else the wall stops it
+    if (out_after < 0 && !csf::skills::body_overlaps(pose, body, area)) out_after = k;
+  }
+  EXPECT_GT(out_after, 0);
+  EXPECT_LT(out_after, 30);  // out within 3 s
+  EXPECT_LT(pose.y, -1.5);   // along the wall, through the side of the area
+}
+
 // Distance from `p` to the body of a robot at `pose` (0 inside).
 double distance_to_body(const Pose2D& pose, const Eigen::Vector2d& p) {
   const csf::skills::Body body;
