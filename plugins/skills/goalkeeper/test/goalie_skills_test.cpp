@@ -13,6 +13,8 @@
 
 #include <csf/error.hpp>
 #include <csf/goalkeeper/keeper_geometry.hpp>
+#include <csf/skills/body.hpp>
+#include <csf/skills/test/scripted_world.hpp>
 
 #include "goalie_test_support.hpp"
 
@@ -82,6 +84,26 @@ TEST(GoalieBlock, HoldsWhereTheBallWasLostNotWhereItWasGoing) {
   const double lost_at = r.trace[5].y;
   EXPECT_LT(std::abs(r.pose.y - lost_at), 0.25);
   EXPECT_GT(r.pose.y, block_y(goal(), {-2.0, -2.0}) + 0.2);  // did not go on to the block point
+}
+
+TEST(GoalieBlock, StandsAsideForATeammateInFrontOfIt) {
+  // A field player in the goal area right in front of the block point (a rusher may pin it
+  // there): the keeper leaves it room to turn and leave the area, staying on its own side.
+  const Pose2D mate{goal().line_x + 0.35, 0.05, 0.0};
+  auto world = [&](int, const Pose2D& keeper) {
+    WorldModel w = keeper_world(keeper, Ball{{-1.0, 0.0}});
+    w.teammates = csf::skills::test::world_of(keeper, kKeeperNumber, {{mate, 3}}).teammates;
+    return w;
+  };
+  const Outcome r = run("GoalieBlock", on_line(-0.2), world, 40);
+  const csf::skills::Body body;
+  const double clearance = std::hypot(std::max(0.0, mate.x - r.pose.x - body.width / 2),
+                                      std::max(0.0, std::abs(mate.y - r.pose.y) - body.length / 2));
+  EXPECT_LT(r.pose.y, -0.4);                           // aside, on its own side
+  EXPECT_NEAR(clearance, body.radius() + 0.05, 0.02);  // just the room to turn
+  EXPECT_TRUE(r.limits_kept);
+  // Without the teammate it blocks in the centre.
+  EXPECT_NEAR(run("GoalieBlock", on_line(-0.2), still(Ball{{-1.0, 0.0}}), 40).pose.y, 0.0, 0.02);
 }
 
 // A shot at 2 m/s: the ball rolls (slowing at 0.4 m/s²) from `from` along `direction`; the keeper

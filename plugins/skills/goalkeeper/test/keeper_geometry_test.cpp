@@ -3,10 +3,12 @@
 // blend ramps as the network's proposition does, the corner stance turns to the ball's side.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include <csf/goalkeeper/keeper_geometry.hpp>
+#include <csf/skills/body.hpp>
 
 #include "goalie_test_support.hpp"
 
@@ -79,6 +81,36 @@ TEST(GoalieGeometry, TheCornerStanceTurnsTheSensorsToTheBallsSide) {
   EXPECT_NEAR(sensor_direction(corner_stance(goal(), {-4.4, 2.0}, quarter).heading), quarter,
               1e-12);
   EXPECT_NEAR(sensor_direction(corner_stance(goal(), {-4.4, 2.0}, 0.5).heading), 0.5, 1e-12);
+}
+
+// Distance from `p` to the body of a keeper at (line_x, y) with its heading along the line.
+double distance_to_keeper(const Vector2d& p, double y) {
+  const csf::skills::Body body;
+  return std::hypot(std::max(0.0, std::abs(p.x() - goal().line_x) - body.width / 2),
+                    std::max(0.0, std::abs(p.y() - y) - body.length / 2));
+}
+
+TEST(GoalieGeometry, TheKeeperLeavesATeammateBesideItRoomToTurn) {
+  constexpr double kRadius = 0.3085;  // the teammate's circumscribed circle
+  constexpr double kMargin = 0.05;
+  // A teammate right in front of the keeper's line, where the keeper would block: the keeper
+  // stands aside, on its own side, just far enough for the teammate's circle to clear its body.
+  const Vector2d mate(goal().line_x + 0.3, 0.1);
+  const double y = room_y(goal(), 0.0, -0.2, {mate}, kRadius, kMargin);
+  EXPECT_LT(y, mate.y());
+  EXPECT_NEAR(distance_to_keeper(mate, y), kRadius + kMargin, 1e-9);
+  // From the other side it stands aside the other way.
+  const double other = room_y(goal(), 0.0, 0.3, {mate}, kRadius, kMargin);
+  EXPECT_GT(other, mate.y());
+  EXPECT_NEAR(distance_to_keeper(mate, other), kRadius + kMargin, 1e-9);
+  // A target that leaves the room already, or a teammate far enough in front, changes nothing.
+  EXPECT_EQ(room_y(goal(), 0.8, 0.5, {mate}, kRadius, kMargin), 0.8);
+  EXPECT_EQ(room_y(goal(), 0.0, 0.5, {{goal().line_x + 0.6, 0.0}}, kRadius, kMargin), 0.0);
+  // Near the post it goes no farther than its line allows.
+  EXPECT_NEAR(room_y(goal(), 0.6, 0.7, {{goal().line_x + 0.2, 0.5}}, kRadius, kMargin),
+              goal().y_limit, 1e-12);
+  // A teammate's unknown position is ignored.
+  EXPECT_EQ(room_y(goal(), 0.0, 0.5, {{std::nan(""), 0.0}}, kRadius, kMargin), 0.0);
 }
 
 }  // namespace

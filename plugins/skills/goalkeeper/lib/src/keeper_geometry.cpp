@@ -64,6 +64,24 @@ double block_y(const KeeperGeometry& geometry, const Eigen::Vector2d& ball) {
   return clamp_to_line(geometry, y.value_or(ball.y()));
 }
 
+double room_y(const KeeperGeometry& geometry, double target_y, double keeper_y,
+              const std::vector<Eigen::Vector2d>& teammates, double teammate_radius, double margin,
+              const skills::Body& body) {
+  // Heading along the line, the keeper's body reaches width/2 across it and length/2 along it.
+  const double reach = teammate_radius + margin;
+  double y = target_y;
+  for (const Eigen::Vector2d& mate : teammates) {
+    if (!mate.allFinite()) continue;
+    const double across = std::max(0.0, std::abs(mate.x() - geometry.line_x) - body.width / 2);
+    if (across >= reach) continue;
+    const double half = body.length / 2 + std::sqrt(reach * reach - across * across);
+    if (std::abs(y - mate.y()) >= half) continue;
+    const double side = keeper_y >= mate.y() ? 1.0 : -1.0;
+    y = mate.y() + side * half;
+  }
+  return clamp_to_line(geometry, y);
+}
+
 Eigen::Vector2d ball_velocity(const model::TrackedObject& ball) {
   const double theta = ball.state(2), v = ball.state(3);
   return {v * std::cos(theta), v * std::sin(theta)};

@@ -3,12 +3,30 @@
 
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include <csf/model/motion.hpp>
 #include <csf/sim/config.hpp>
+#include <csf/skills/body.hpp>
 #include <csf/skills/skill_parameters.hpp>
 
 namespace csf::goalkeeper {
+
+namespace {
+
+// The room the keeper leaves a teammate near it: its circle this far clear of the keeper's body.
+constexpr double kTeammateMargin = 0.05;  // m
+
+// Where the teammates are, as far as the world model knows it now (not merely remembered).
+std::vector<Eigen::Vector2d> teammates_seen(const model::WorldModel& world) {
+  std::vector<Eigen::Vector2d> out;
+  for (const model::PlayerEstimate& mate : world.teammates) {
+    if (mate.source != model::Source::remembered) out.push_back(mate.track.position());
+  }
+  return out;
+}
+
+}  // namespace
 
 void declare_keeper_parameters(ComponentSpec& spec, double default_max_speed) {
   // The acceleration and turn-rate defaults are the simulated robot's drive limits.
@@ -86,6 +104,8 @@ void KeeperSkill::tick(Context& context) {
     if (!held_y_ && std::isfinite(pose.y)) held_y_ = pose.y;
     target = KeeperTarget{held_y_.value_or(0.0), std::nullopt};
   }
+  target->y = room_y(geometry_, target->y, pose.y, teammates_seen(world), skills::Body{}.radius(),
+                     kTeammateMargin);
   command = keeper_->step(pose, *target, dt);
 }
 

@@ -8,6 +8,7 @@
 // drives along the goal line with its heading parallel to it and looks into the field sideways.
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include <csf/model/tracked_object.hpp>
 #include <csf/model/world_model.hpp>
@@ -73,6 +74,17 @@ double intercept_weight(double speed_towards_goal, double start, double full);
 /// The opponent nearest the ball (the one the network's opponent.* features describe), or null.
 const model::PlayerEstimate* opponent_nearest(const model::WorldModel& world,
                                               const Eigen::Vector2d& ball);
+
+/// Where on its line the keeper stands instead of `target_y` to leave room for teammates near
+/// it (their centres `teammates`, circumscribed radius `teammate_radius`): a teammate in the
+/// goal area that has to leave its penalty area within the 10-seconds rule can only turn on the
+/// spot where its circle clears the keeper's body by `margin`. A target that would take that
+/// room moves to the nearest y that leaves it, on the keeper's own side of the teammate (it
+/// does not drive through it); clamped to the line. Match logs: field players pinned between
+/// their keeper and an opponent could neither turn nor drive for 5-7 s.
+double room_y(const KeeperGeometry& geometry, double target_y, double keeper_y,
+              const std::vector<Eigen::Vector2d>& teammates, double teammate_radius, double margin,
+              const skills::Body& body = {});
 
 /// (d) At the near post, turned so that the sensors look at the ball, by at most `max_turn`
 /// (rad) from the line heading and only towards the ball's side of the goal.
