@@ -157,6 +157,7 @@ class LeavePenaltyArea final : public csf::Skill {
       if (step && step->kind != step_avoid_) {
         command = step->command;
         step_kind_ = step->kind;
+        last_step_v_ = command.v;
         last_moving_ = true;
         return;
       }
@@ -164,6 +165,11 @@ class LeavePenaltyArea final : public csf::Skill {
       step_avoid_.reset();
       if (steps_failed || step) {
         no_step_from_ = position;
+        // A move that got nowhere counts as a back-off that got nowhere: the other way next.
+        if (last_step_v_ != 0.0) {
+          back_off_v_ = last_step_v_;
+          back_off_from_ = position;
+        }
         start_back_off(world, now, command);
         return;
       }
@@ -182,6 +188,7 @@ class LeavePenaltyArea final : public csf::Skill {
         stepping_ = true;
         command = step->command;
         step_kind_ = step->kind;
+        last_step_v_ = command.v;
         step_avoid_.reset();
         anchor_.reset();
         last_moving_ = true;
@@ -257,13 +264,22 @@ class LeavePenaltyArea final : public csf::Skill {
     if (navigator_) navigator_->reset();
     anchor_.reset();
     back_off_until_.reset();
+    back_off_from_.reset();
+    last_step_v_ = 0.0;
     last_moving_ = false;
   }
 
   // Pinned: straight along its axis for kBackOffTime, the way with more room.
   void start_back_off(const csf::model::WorldModel& world, csf::TimePoint now,
                       csf::model::MotionCommand& command) {
-    back_off_v_ = kBackOffSpeed * back_off_sign(world);
+    // The way with more room, unless the last back-off began here and got nowhere: then the
+    // other way (match logs: backed against the end wall 6 times in 5 s, its front free but
+    // for the ball).
+    const Eigen::Vector2d position = world.self.position();
+    const bool got_nowhere = back_off_from_ && (position - *back_off_from_).norm() < kProgress;
+    const double sign = got_nowhere ? (back_off_v_ > 0.0 ? -1.0 : 1.0) : back_off_sign(world);
+    back_off_v_ = kBackOffSpeed * sign;
+    back_off_from_ = position;
     back_off_until_ = now + csf::from_seconds(kBackOffTime);
     navigator_->reset();
     anchor_.reset();
@@ -522,6 +538,8 @@ class LeavePenaltyArea final : public csf::Skill {
   bool last_moving_ = false;      // the last command should have moved the robot
   std::optional<csf::TimePoint> back_off_until_;
   double back_off_v_ = 0.0;
+  std::optional<Eigen::Vector2d> back_off_from_;  // where the last back-off began
+  double last_step_v_ = 0.0;                      // m/s, of the last step (0: a turn)
 };
 
 }  // namespace

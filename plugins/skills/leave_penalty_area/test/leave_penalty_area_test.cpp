@@ -173,6 +173,36 @@ TEST(LeavePenaltyArea, PinnedAtTheEndWallItBacksStraightOffAndThenLeaves) {
   EXPECT_LT(left_after, 4.0);
 }
 
+TEST(LeavePenaltyArea, ABackOffThatGotNowhereIsTriedTheOtherWayNext) {
+  // From a match: by the end wall with a corner 2 cm from it, the ball against its front and
+  // rushers beyond. Each back-off went the same way, into the wall, six times in 5 s. Here
+  // the robot is held where it is throughout: the back-offs alternate.
+  csf::skills::test::seed();
+  ComponentHarness skill(plugin().registry(), "LeavePenaltyArea");
+  give_role(skill, Role::active);
+  const Pose2D pose{-4.177, 1.747, -0.917};
+  const std::vector<csf::skills::test::Robot> mates{
+      {{-4.101, 0.883, -0.234}, 1}, {{-1.606, 0.563, 2.695}, 2}, {{-2.703, 0.387, 2.297}, 3}};
+  const std::vector<Pose2D> rushers{{-3.799, 2.006, -2.476},
+                                    {-3.063, 1.830, -2.476},
+                                    {-3.527, 1.661, -2.476},
+                                    {-3.335, 2.176, -2.476}};
+  std::vector<double> back_offs;  // the speed of each back-off, in order
+  double last = 0.0;
+  for (int k = 0; k < 80; ++k) {
+    skill.put(world_of(pose, 4, mates, rushers, Eigen::Vector2d(-3.962, 1.473)));
+    skill.tick();
+    const MotionCommand c = skill.get<MotionCommand>();
+    const bool backing = c.omega == 0.0 && std::abs(std::abs(c.v) - 0.3) < 1e-12;
+    if (backing && c.v != last) back_offs.push_back(c.v);
+    last = backing ? c.v : 0.0;
+  }
+  ASSERT_GE(back_offs.size(), 3u);
+  for (std::size_t i = 1; i < back_offs.size(); ++i) {
+    EXPECT_EQ(back_offs[i], -back_offs[i - 1]) << "back-off " << i;
+  }
+}
+
 TEST(LeavePenaltyArea, PinnedWithATeammateBehindItDrivesForwards) {
   // Facing -y near the own goal line, a teammate touching it from behind: backing off would
   // push into the teammate, so it drives forwards, where there is room.
