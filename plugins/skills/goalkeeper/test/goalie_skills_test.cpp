@@ -239,6 +239,23 @@ TEST(GoalieTurnToCorner, EndsAtTheNearPostTurnedTowardsTheBallsCorner) {
   }
 }
 
+TEST(GoalieTurnToCorner, WithATeammateBesideItItDoesNotTurn) {
+  // A field player in the goal area beside the near post, as close as the keeper's room for
+  // it allows: turned to the corner, the keeper's corners would swing into the room the
+  // teammate needs to turn and leave the area. It keeps the line heading instead.
+  const Vector2d ball(-4.0, 1.7);
+  const Pose2D mate{goal().line_x + 0.3, goal().y_limit + 0.1, 0.0};
+  auto world = [&](int, const Pose2D& keeper) {
+    WorldModel w = keeper_world(keeper, Ball{ball});
+    w.teammates = csf::skills::test::world_of(keeper, kKeeperNumber, {{mate, 3}}).teammates;
+    return w;
+  };
+  const Outcome r = run("GoalieTurnToCorner", on_line(-0.3), world, 60);
+  EXPECT_LT(std::abs(csf::model::normalize_angle(r.pose.theta + kHalfPi)), 0.05);
+  EXPECT_LT(r.pose.y, mate.y);  // and it stays on its side of the teammate
+  EXPECT_TRUE(r.limits_kept);
+}
+
 TEST(GoalieTurnToCorner, TurnsBackToTheLineBeforeCrossingToTheOtherPost) {
   auto world = [](int k, const Pose2D& keeper) {
     return keeper_world(keeper, Ball{{-4.0, k < 40 ? 1.7 : -1.7}});

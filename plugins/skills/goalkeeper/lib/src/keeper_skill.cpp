@@ -104,8 +104,22 @@ void KeeperSkill::tick(Context& context) {
     if (!held_y_ && std::isfinite(pose.y)) held_y_ = pose.y;
     target = KeeperTarget{held_y_.value_or(0.0), std::nullopt};
   }
-  target->y = room_y(geometry_, target->y, pose.y, teammates_seen(world), skills::Body{}.radius(),
-                     kTeammateMargin);
+  const std::vector<Eigen::Vector2d> mates = teammates_seen(world);
+  const double mate_radius = skills::Body{}.radius();
+  target->y = room_y(geometry_, target->y, pose.y, mates, mate_radius, kTeammateMargin);
+  // Turning to a tactic's heading swings the keeper's corners out to its own circle: not with
+  // a teammate that close, whose room to turn it would take (match logs: turned to the corner,
+  // it blocked a field player pinned beside it).
+  if (target->heading) {
+    const double clear = skills::Body{}.radius() + mate_radius + kTeammateMargin;
+    const Eigen::Vector2d at(geometry_.line_x, target->y);
+    for (const Eigen::Vector2d& mate : mates) {
+      if ((mate - at).norm() < clear || (mate - pose.position()).norm() < clear) {
+        target->heading.reset();
+        break;
+      }
+    }
+  }
   command = keeper_->step(pose, *target, dt);
 }
 
