@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
       match_cmd
           ->add_option("--plan-iterations", match_plan_iterations,
                        "Bound each path query by N planner iterations instead of 5 ms of wall "
-                       "time: the same seed then plays the same match on any machine (default "
-                       "0: the time budget)")
+                       "time, so that the same seed plays the same match on any machine "
+                       "(default 1000; 0: the 5 ms time budget, as on a robot)")
           ->check(CLI::Range(0, 100000));
   match_cmd->add_option("--log", match.log,
                         "Write the match log here (JSON lines, one per cycle; docs/match.md)");

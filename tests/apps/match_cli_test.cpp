@@ -97,6 +97,27 @@ TEST(MatchCli, WithPlanIterationsTheSameSeedPlaysTheSameMatch) {
   }
 }
 
+TEST(MatchCli, ByDefaultTheSameSeedPlaysTheSameMatch) {
+  // Without --plan-iterations a match is bounded by 1000 iterations per path query, not by
+  // wall time: a seeded match is repeatable by default (the log header says so).
+  std::vector<std::vector<nlohmann::json>> runs;
+  for (const char* name : {"csf_match_default_a.log", "csf_match_default_b.log"}) {
+    const fs::path log = fs::temp_directory_path() / name;
+    const auto r =
+        run(fmt::format("match --seconds 20 --halves 1 --seed 5 --quiet --plugins {} --log {}",
+                        CSF_BUILD_PLUGIN_DIR, log.string()));
+    ASSERT_EQ(r.status, 0) << r.out;
+    runs.push_back(cycles_without_wall_time(log));
+    fs::remove(log);
+  }
+  ASSERT_FALSE(runs[0].empty());
+  EXPECT_EQ(runs[0].front().at("plan_iterations"), 1000);
+  ASSERT_EQ(runs[1].size(), runs[0].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    ASSERT_EQ(runs[0][i], runs[1][i]) << "line " << i + 1;
+  }
+}
+
 TEST(MatchCli, BadOptionsAndFilesAreClearErrors) {
   auto r = run("match --opponent martians");
   EXPECT_NE(r.status, 0);

@@ -21,6 +21,12 @@
 
 namespace csf::match {
 
+/// The path-query bound of a match by default: iterations, not wall time, so that a seeded
+/// match is the same match on any machine (a 5 ms budget found different paths under
+/// different load: seeds 1-80 gave 17 ten-second violations and 809:576 with it, 9 and 852:576
+/// with 1000 iterations).
+inline constexpr int kDefaultPlanIterations = 1000;
+
 struct MatchOptions {
   std::uint64_t seed = 1;
   double half_seconds = 600.0;  // "a game lasts 2×10 minutes" (paper, section I)
@@ -57,8 +63,9 @@ struct MatchOptions {
   // false: they stop short of them, as a team under the rules must.
   bool rusher_charge = false;
   // Path queries bounded by this many planner iterations instead of 5 ms of wall time: the
-  // same seed then plays the same match on any machine and load (0: the time budget).
-  int plan_iterations = 0;
+  // same seed then plays the same match on any machine and load. 0: the time budget, as on a
+  // robot (matches then depend on the machine and its load).
+  int plan_iterations = kDefaultPlanIterations;
   /// Throws csf::Error(config_invalid) naming the option.
   void validate() const;
 };

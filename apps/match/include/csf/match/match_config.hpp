@@ -13,7 +13,7 @@
 //   rusher_charge = false  # true: the rushers drive through CS Freiburg's robots
 //   bump_defense = true   # default: off against the rushers, on otherwise
 //   opponent_heading_tactics = true   # default: off against the rushers, on otherwise
-//   plan_iterations = 0    # > 0: iteration-bounded path queries, repeatable matches
+//   plan_iterations = 1000 # default: iteration-bounded path queries, repeatable; 0: 5 ms each
 #include <filesystem>
 #include <vector>
 
