@@ -62,13 +62,28 @@ std::optional<Eigen::Vector2d> exit_point(const sim::Field& field, const sim::Re
   return best_free ? best_free : best_any;
 }
 
+namespace {
+
+// Half the extent of the body along x and y, turned to `theta`.
+Eigen::Vector2d half_extent(double theta, const Body& body) {
+  const double c = std::abs(std::cos(theta)), s = std::abs(std::sin(theta));
+  return {body.length / 2 * c + body.width / 2 * s, body.length / 2 * s + body.width / 2 * c};
+}
+
+double clearance_of(const sim::Rect& playing, const Eigen::Vector2d& p,
+                    const Eigen::Vector2d& half) {
+  return std::min({p.x() - playing.x_min - half.x(), playing.x_max - p.x() - half.x(),
+                   p.y() - playing.y_min - half.y(), playing.y_max - p.y() - half.y()});
+}
+
+}  // namespace
+
 double wall_clearance(const sim::Field& field, const model::Pose2D& pose, const Body& body) {
-  const double c = std::abs(std::cos(pose.theta)), s = std::abs(std::sin(pose.theta));
-  const double half_x = body.length / 2 * c + body.width / 2 * s;
-  const double half_y = body.length / 2 * s + body.width / 2 * c;
-  const sim::Rect playing = field.playing_area();
-  return std::min({pose.x - playing.x_min - half_x, playing.x_max - pose.x - half_x,
-                   pose.y - playing.y_min - half_y, playing.y_max - pose.y - half_y});
+  return clearance_of(field.playing_area(), pose.position(), half_extent(pose.theta, body));
+}
+
+double least_wall_clearance(const sim::Field& field, const model::Pose2D& start, const Body& body) {
+  return std::min(kWallGap, wall_clearance(field, start, body)) - 1e-9;
 }
 
 std::optional<double> straight_exit_distance(const sim::Field& field, const sim::Rect& area,
@@ -76,10 +91,12 @@ std::optional<double> straight_exit_distance(const sim::Field& field, const sim:
                                              double reach, double range, const Body& body) {
   constexpr double kStep = 0.02;  // m
   const Eigen::Vector2d axis(direction * std::cos(pose.theta), direction * std::sin(pose.theta));
-  const double least = std::min(kWallGap, wall_clearance(field, pose, body)) - 1e-9;
+  const sim::Rect playing = field.playing_area();
+  const Eigen::Vector2d half = half_extent(pose.theta, body);  // the heading does not change
+  const double least = least_wall_clearance(field, pose, body);
   for (double s = 0.0; s <= range; s += kStep) {
     const Eigen::Vector2d p = pose.position() + s * axis;
-    if (wall_clearance(field, {p.x(), p.y(), pose.theta}, body) < least) return std::nullopt;
+    if (clearance_of(playing, p, half) < least) return std::nullopt;
     if (!area.contains(p, reach)) return s;
   }
   return std::nullopt;

@@ -43,4 +43,9 @@ std::optional<double> straight_exit_distance(const sim::Field& field, const sim:
 /// nearest side.
 double wall_clearance(const sim::Field& field, const model::Pose2D& pose, const Body& body = {});
 
+/// The least wall clearance a way from `start` may come to: kWallGap, or what the body has at
+/// `start` if that is less (pressed against a wall, it may still move along or away from it).
+double least_wall_clearance(const sim::Field& field, const model::Pose2D& start,
+                            const Body& body = {});
+
 }  // namespace csf::skills::leave_penalty_area

@@ -149,16 +149,13 @@ class LeavePenaltyArea final : public csf::Skill {
       bool steps_failed = false;
       if (pinned(world.self.pose(), now)) {
         steps_failed = step_avoid_.has_value();
-        step_avoid_ = step_kind_;
+        step_avoid_ = last_step_.kind;
         anchor_.reset();
       }
       const auto step =
           steps_failed ? std::nullopt : step_out(world.self.pose(), area, step_avoid_);
       if (step && step->kind != step_avoid_) {
-        command = step->command;
-        step_kind_ = step->kind;
-        last_step_v_ = command.v;
-        last_moving_ = true;
+        take_step(*step, command);
         return;
       }
       stepping_ = false;
@@ -166,8 +163,8 @@ class LeavePenaltyArea final : public csf::Skill {
       if (steps_failed || step) {
         no_step_from_ = position;
         // A move that got nowhere counts as a back-off that got nowhere: the other way next.
-        if (last_step_v_ != 0.0) {
-          back_off_v_ = last_step_v_;
+        if (last_step_.kind == StepKind::move) {
+          back_off_v_ = last_step_.command.v;
           back_off_from_ = position;
         }
         start_back_off(world, now, command);
@@ -186,12 +183,9 @@ class LeavePenaltyArea final : public csf::Skill {
           stepped_here ? std::nullopt : step_out(world.self.pose(), area, std::nullopt);
       if (step) {
         stepping_ = true;
-        command = step->command;
-        step_kind_ = step->kind;
-        last_step_v_ = command.v;
         step_avoid_.reset();
         anchor_.reset();
-        last_moving_ = true;
+        take_step(*step, command);
         return;
       }
       // Straight along its axis, the way with more room: often the only way a pinned
@@ -265,7 +259,7 @@ class LeavePenaltyArea final : public csf::Skill {
     anchor_.reset();
     back_off_until_.reset();
     back_off_from_.reset();
-    last_step_v_ = 0.0;
+    last_step_ = {};
     last_moving_ = false;
   }
 
@@ -353,6 +347,13 @@ class LeavePenaltyArea final : public csf::Skill {
       }
     }
     return best ? best : best_avoided;
+  }
+
+  // Takes `step`: its command, remembered as the last step.
+  void take_step(const Step& step, csf::model::MotionCommand& command) {
+    command = step.command;
+    last_step_ = step;
+    last_moving_ = true;
   }
 
   // The speed (signed: backwards < 0) that takes the robot out of `area` straight along its
@@ -499,7 +500,7 @@ class LeavePenaltyArea final : public csf::Skill {
   // the goal line, one way of turning swings a corner into the end wall.
   bool turn_clear_of_walls(const csf::model::Pose2D& self, double facing) const {
     constexpr int kTurnSamples = 12;
-    const double least = std::min(leave::kWallGap, leave::wall_clearance(field_, self)) - 1e-9;
+    const double least = leave::least_wall_clearance(field_, self);
     const double turn = csf::model::normalize_angle(facing - self.theta);
     for (int k = 1; k <= kTurnSamples; ++k) {
       const csf::model::Pose2D turned{self.x, self.y, self.theta + turn * k / kTurnSamples};
@@ -522,10 +523,10 @@ class LeavePenaltyArea final : public csf::Skill {
   std::optional<csf::planning::PathPlanner> planner_;
   double clearance_ = 0.46;
   double max_speed_ = 0.8;
-  bool straight_ = false;                // leaving straight along the axis (straight_exit)
-  bool stepping_ = false;                // pinned just over the line: stepping out (step_out)
-  StepKind step_kind_ = StepKind::turn;  // the kind of the last step
-  std::optional<StepKind> step_avoid_;   // the kind of step that got nowhere
+  bool straight_ = false;               // leaving straight along the axis (straight_exit)
+  bool stepping_ = false;               // pinned just over the line: stepping out (step_out)
+  Step last_step_;                      // the last step out taken (stepping_)
+  std::optional<StepKind> step_avoid_;  // the kind of step that got nowhere
   std::optional<Eigen::Vector2d> no_step_from_;  // where neither kind of step got anywhere
   std::optional<Eigen::Vector2d> exit_;
   std::optional<csf::sim::End> exit_end_;
@@ -539,7 +540,6 @@ class LeavePenaltyArea final : public csf::Skill {
   std::optional<csf::TimePoint> back_off_until_;
   double back_off_v_ = 0.0;
   std::optional<Eigen::Vector2d> back_off_from_;  // where the last back-off began
-  double last_step_v_ = 0.0;                      // m/s, of the last step (0: a turn)
 };
 
 }  // namespace

@@ -351,15 +351,9 @@ TEST(LeavePenaltyArea, WhenNeitherKindOfStepGetsOutItGivesUpSteppingAndDrivesThe
 
 // Whether the body of a robot at `pose` is within the playing area (not into a wall).
 bool body_on_field(const Pose2D& pose) {
-  const csf::skills::Body body;
   const csf::sim::Rect playing = csf::sim::Field::rules_2001().playing_area();
-  for (const double along : {-body.length / 2, body.length / 2}) {
-    for (const double beside : {-body.width / 2, body.width / 2}) {
-      const Eigen::Vector2d corner =
-          pose.position() + along * Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta)) +
-          beside * Eigen::Vector2d(-std::sin(pose.theta), std::cos(pose.theta));
-      if (!playing.contains(corner)) return false;
-    }
+  for (const Eigen::Vector2d& corner : csf::skills::body_corners(pose, csf::skills::Body{})) {
+    if (!playing.contains(corner)) return false;
   }
   return true;
 }

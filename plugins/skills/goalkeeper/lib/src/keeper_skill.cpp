@@ -105,13 +105,13 @@ void KeeperSkill::tick(Context& context) {
     target = KeeperTarget{held_y_.value_or(0.0), std::nullopt};
   }
   const std::vector<Eigen::Vector2d> mates = teammates_seen(world);
-  const double mate_radius = skills::Body{}.radius();
-  target->y = room_y(geometry_, target->y, pose.y, mates, mate_radius, kTeammateMargin);
+  const double radius = skills::Body{}.radius();  // the keeper's and its teammates' circles
+  target->y = room_y(geometry_, target->y, pose.y, mates, radius, kTeammateMargin);
   // Turning to a tactic's heading swings the keeper's corners out to its own circle: not with
   // a teammate that close, whose room to turn it would take (match logs: turned to the corner,
   // it blocked a field player pinned beside it).
   if (target->heading) {
-    const double clear = skills::Body{}.radius() + mate_radius + kTeammateMargin;
+    const double clear = 2 * radius + kTeammateMargin;
     const Eigen::Vector2d at(geometry_.line_x, target->y);
     for (const Eigen::Vector2d& mate : mates) {
       if ((mate - at).norm() < clear || (mate - pose.position()).norm() < clear) {
